@@ -1,0 +1,1 @@
+"""The ``roombots`` command-line tool (top layer: nothing imports from here)."""

@@ -1,0 +1,48 @@
+"""Entry point: imports every command module (so they register) and maps user errors to exit 2."""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported anywhere
+
+from roombots.cli.apps import app  # noqa: E402
+from roombots.errors import RoombotsError  # noqa: E402
+
+# Command modules register their commands on the apps of ``roombots.cli.apps``.
+COMMAND_MODULES = (
+    "roombots.cli.robot_cmd",
+    "roombots.cli.cpg_cmd",
+    "roombots.cli.gait_cmd",
+    "roombots.cli.optimize_cmd",
+    "roombots.cli.reconfig_cmd",
+    "roombots.cli.demo_cmd",
+)
+
+
+def _register_commands() -> None:
+    for name in COMMAND_MODULES:
+        try:
+            importlib.import_module(name)
+        except ModuleNotFoundError as exc:  # a command group not built yet
+            if exc.name != name:
+                raise
+
+
+def main() -> None:
+    """Run the CLI; a :class:`RoombotsError` becomes one line on stderr and exit code 2.
+
+    Usage errors (unknown option, missing argument) are reported by click, also with code 2.
+    """
+    _register_commands()
+    try:
+        app()
+    except RoombotsError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()
