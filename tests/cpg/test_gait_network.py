@@ -12,7 +12,7 @@ from roombots.cpg.topology import cpg_topology, locked_phases
 
 from ._reference import wrap
 
-O, T, L = Mode.OSCILLATION, Mode.ROTATION, Mode.LOCKED
+OSC, ROT, LCK = Mode.OSCILLATION, Mode.ROTATION, Mode.LOCKED
 
 
 def _tree():
@@ -24,7 +24,7 @@ def _tree():
 
 def test_defaults_and_shapes() -> None:
     topo = _tree()  # edges (a,b), (b,c), (c,d)
-    net = gait_network(topology=topo, modes=[O, T, L, O], R=[0.4, 0.9, 0.7, 0.2],
+    net = gait_network(topology=topo, modes=[OSC, ROT, LCK, OSC], R=[0.4, 0.9, 0.7, 0.2],
                        X=[0.1, 0.0, -0.5, 0.3], psi=[0.5, -1.0, 2.0])
     assert net.batch == 1 and net.n_osc == 4
     np.testing.assert_allclose(net.nu_hz, 0.26)
@@ -44,7 +44,7 @@ def test_batch_and_overrides() -> None:
     net = gait_network(topology=topo, modes=modes, R=rng.uniform(0, 1, (6, 4)), X=0.0,
                        psi=rng.uniform(-3, 3, (6, 3)), nu_hz=0.5, w=[1.0, 2.0, 3.0], a=4.0)
     assert net.batch == 6 and net.w.shape == (6, 4, 4)
-    np.testing.assert_allclose(net.R[modes != O], 1.0)
+    np.testing.assert_allclose(net.R[modes != OSC], 1.0)
     np.testing.assert_allclose(net.nu_hz, 0.5)
     assert net.w[3, 2, 3] == 3.0 and net.w[3, 3, 2] == 3.0
     with pytest.raises(ValueError, match="batch"):
@@ -60,7 +60,8 @@ def test_mixed_modes_lock_at_the_lags_without_drift() -> None:
     topo = _tree()
     rng = np.random.default_rng(3)
     psi = rng.uniform(-np.pi, np.pi, (3, 3))
-    net = gait_network(topology=topo, modes=[[O, T, L, O], [T, T, O, L], [L, O, T, T]],
+    modes = [[OSC, ROT, LCK, OSC], [ROT, ROT, OSC, LCK], [LCK, OSC, ROT, ROT]]
+    net = gait_network(topology=topo, modes=modes,
                        R=rng.uniform(0.3, 1.0, (3, 4)), X=0.2, psi=psi,
                        phi0=rng.uniform(0, 2 * np.pi, (3, 4)), r0=0.0)
     traj = simulate(net, duration=30.0, dt=0.01)
@@ -72,6 +73,6 @@ def test_mixed_modes_lock_at_the_lags_without_drift() -> None:
     # transient the coupling, up to sum_j w r_j, can exceed 2 pi nu and turn a phase back).
     rate = (traj.phi[:, -1] - traj.phi[:, -501]) / 5.0
     np.testing.assert_allclose(rate, 2 * np.pi * 0.26, rtol=1e-6)
-    rot = net.modes == T
+    rot = net.modes == ROT
     late = np.diff(traj.theta[:, -1000:], axis=1)
     assert np.all(late[np.broadcast_to(rot[:, None, :], late.shape)] > 0)

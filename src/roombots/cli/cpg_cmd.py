@@ -10,7 +10,6 @@ import numpy as np
 import typer
 
 from roombots.cli.apps import cpg_app
-from roombots.cpg.files import load_network, save_network
 from roombots.cpg.figure7 import (
     AMPLITUDE_WINDOW_S,
     DT_S,
@@ -19,6 +18,7 @@ from roombots.cpg.figure7 import (
     PSI_RAD,
     figure7_network,
 )
+from roombots.cpg.files import load_network, save_network
 from roombots.cpg.integrate import METHODS, Method, Trajectory, simulate, step_count
 from roombots.cpg.network import Network
 from roombots.cpg.trajectory_csv import write_trajectory_csv
@@ -41,7 +41,11 @@ def run_command(
     method: Annotated[str, typer.Option("--method", help="Integrator: rk4 or euler.")] = "rk4",
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON summary.")] = False,
 ) -> None:
-    """Integrate NETWORK_FILE exactly as given; write t, theta:NAME, phi:NAME, r:NAME per step."""
+    """Integrate a network file; write one CSV row per step.
+
+    The network is integrated exactly as NETWORK_FILE gives it (R as given in every mode).
+    Columns: t, then theta:NAME, phi:NAME, r:NAME per oscillator; rows t = 0 .. duration.
+    """
     integrator = _method(method)
     step_count(duration=duration, dt=dt, where=str(network_file))
     network = load_network(network_file)
@@ -67,8 +71,11 @@ def figure7_command(
         Path | None, typer.Option("--save-network", help="Also write the network file used.")
     ] = None,
 ) -> None:
-    """The paper's Fig. 7: two oscillating and one rotating oscillator, coupled, with
-    frequency modulation during 10-20 s and amplitude modulation during 30-40 s."""
+    """Draw the paper's Fig. 7 (three coupled oscillators, modulated).
+
+    Two oscillating and one rotating oscillator, all coupled, from seeded random phases;
+    frequency modulation during 10-20 s, amplitude modulation during 30-40 s.
+    """
     network = figure7_network(seed=seed)
     trajectory = simulate(network, duration=DURATION_S, dt=DT_S)
     if network_out is not None:

@@ -56,7 +56,7 @@ def draw_fig9(pe: list[float], pl: list[float], pg: list[float], out: Path) -> N
     ax.set_xlabel("iteration")
     ax.set_ylabel("probability per joint and iteration")
     ax.set_xlim(0, len(pe) - 1)
-    ax.set_ylim(0, max(max(total) * 1.15, 0.05))
+    ax.set_ylim(0, max(max(total) * 1.4, 0.05))
     ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     ax.set_title("Mutation probabilities of the hybrid optimizer (paper Fig. 9)")

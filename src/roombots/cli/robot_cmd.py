@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from pathlib import Path
 
 import typer
@@ -29,7 +31,7 @@ def robots(json_out: bool = typer.Option(False, "--json", help="One JSON documen
     for col in ("name", "modules", "actuated", "description"):
         table.add_column(col)
     for r in rows:
-        table.add_row(r["name"], str(r["modules"]), str(r["actuated"]), r["description"])
+        table.add_row(str(r["name"]), str(r["modules"]), str(r["actuated"]), str(r["description"]))
     out_console.print(table)
 
 
@@ -94,8 +96,9 @@ def render(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
            width: int = typer.Option(640, help="Image width (px)."),
            height: int = typer.Option(480, help="Image height (px)."),
            azimuth: float = typer.Option(135.0, help="Camera azimuth (deg)."),
-           elevation: float = typer.Option(-25.0, help="Camera elevation (deg).")) -> None:
-    """Offscreen rendering of the robot at its initial pose, standing on the floor."""
+           elevation: float = typer.Option(-25.0, help="Camera elevation (deg)."),
+           angle: list[str] = typer.Option([], "--angle", help="Pose override JOINT=DEG (repeatable).")) -> None:
+    """Offscreen rendering of the robot, standing on the floor (initial pose, or --angle)."""
     import mujoco
 
     from roombots.physics.model import RobotModel
@@ -103,7 +106,18 @@ def render(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
 
     if width <= 0 or height <= 0:
         raise RoombotsError(f"--width/--height must be positive, got {width}x{height}")
-    rm = RobotModel.build(load_robot(name_or_file))
+    desc = load_robot(name_or_file)
+    overrides = dict(desc.initial_angles)
+    for item in angle:
+        joint, _, deg = item.partition("=")
+        if joint not in desc.joints:
+            raise RoombotsError(f"--angle {item}: unknown joint {joint!r} (joints: {', '.join(desc.joints)})")
+        try:
+            overrides[joint] = math.radians(float(deg))
+        except ValueError:
+            raise RoombotsError(f"--angle {item}: angle must be a number of degrees") from None
+    desc = dataclasses.replace(desc, initial_angles=overrides)
+    rm = RobotModel.build(desc)
     data = mujoco.MjData(rm.model)
     mujoco.mj_forward(rm.model, data)
     render_png(rm.model, data, output, CameraView(azimuth_deg=azimuth, elevation_deg=elevation,

@@ -30,8 +30,12 @@ def trajectory_table(trajectory: Trajectory, *, member: int = 0) -> FloatArray:
 def write_trajectory_csv(
     path: str | Path, trajectory: Trajectory, *, names: Sequence[str], member: int = 0
 ) -> int:
-    """Write one batch member to ``path`` (floats round-trip exactly); returns the row count."""
+    """Write one batch member to ``path``; returns the row count.
+
+    Numbers are written as the shortest text that reads back to the same float64.
+    """
     table = trajectory_table(trajectory, member=member)
-    header = ",".join(trajectory_columns(names))
-    np.savetxt(path, table, fmt="%.17g", delimiter=",", header=header, comments="")
+    lines = [",".join(trajectory_columns(names))]
+    lines += [",".join(map(repr, row)) for row in table.tolist()]
+    Path(path).write_text("\n".join(lines) + "\n", encoding="utf-8")
     return int(table.shape[0])

@@ -12,6 +12,7 @@ CatCMAwM's RandomState is seeded from the "cma" stream of the root seed.
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
@@ -72,7 +73,12 @@ class CatCMABaseline(Optimizer):
 
     def _absorb(self, fitness: np.ndarray) -> None:
         values = minimisation_values(fitness)
-        self._cma.tell([(s, float(v)) for s, v in zip(self._solutions, values, strict=True)])
+        told = [(s, float(v)) for s, v in zip(self._solutions, values, strict=True)]
+        with warnings.catch_warnings():
+            # a batch of equal values (all collisions) has no interquartile range: CatCMAwM's
+            # box penalty is then NaN and the generation ranks in ask order (a random ranking)
+            warnings.simplefilter("ignore", RuntimeWarning)
+            self._cma.tell(told)
         self._solutions = []
 
     # -- checkpoint: CatCMAwM's attributes, encoded exactly (no pickle) ---------------------

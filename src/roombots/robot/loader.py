@@ -25,7 +25,7 @@ from roombots.robot.module import (
     socket_owner,
 )
 
-BUILTIN_ROBOTS: tuple[str, ...] = ("PAR", "PER", "SRS", "SRZ", "quad6", "quad6-7dof")
+BUILTIN_ROBOTS: tuple[str, ...] = ("module", "PAR", "PER", "SRS", "SRZ", "quad6", "quad6-7dof")
 
 
 def builtin_names() -> tuple[str, ...]:

@@ -96,10 +96,7 @@ class JointSpec:
 
     def step_transform(self, steps: int) -> LatticeTransform:
         """Exact lattice transform of the distal side for ``steps`` lattice steps."""
-        if self.lattice_steps == 3:
-            r = rot.third_turn_diagonal(steps)
-        else:
-            r = rot.quarter_turn(self.axis, steps)
+        r = rot.third_turn_diagonal(steps) if self.lattice_steps == 3 else rot.quarter_turn(self.axis, steps)
         return LatticeTransform.about_point(r, self.pivot)
 
 
