@@ -16,6 +16,8 @@ COMMAND_MODULES = (
     "roombots.cli.robot_cmd",
     "roombots.cli.cpg_cmd",
     "roombots.cli.gait_cmd",
+    "roombots.cli.video_cmd",
+    "roombots.cli.bench_cmd",
     "roombots.cli.optimize_cmd",
     "roombots.cli.reconfig_cmd",
     "roombots.cli.demo_cmd",

@@ -111,8 +111,10 @@ def build_mjcf(desc: RobotDescription, options: PhysicsOptions | None = None) ->
 
     mj = ET.Element("mujoco", model=desc.name)
     ET.SubElement(mj, "compiler", angle="radian", autolimits="true")
-    ET.SubElement(mj, "option", timestep=repr(opt.timestep_s), integrator=opt.integrator,
-                  gravity=_f((0, 0, -opt.gravity_m_s2)), cone="pyramidal")
+    option = ET.SubElement(mj, "option", timestep=repr(opt.timestep_s), integrator=opt.integrator,
+                           gravity=_f((0, 0, -opt.gravity_m_s2)), cone="pyramidal")
+    # A diverging simulation must stay visible (NaN), not be silently reset to qpos0.
+    ET.SubElement(option, "flag", autoreset="disable")
     visual = ET.SubElement(mj, "visual")
     ET.SubElement(visual, "global", offwidth="1280", offheight="960")
     ET.SubElement(visual, "quality", shadowsize="4096")

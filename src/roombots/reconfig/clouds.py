@@ -108,19 +108,39 @@ def solid_points(side: int, options: SweepOptions) -> np.ndarray:
     return _POINTS[key]
 
 
-def classify_points(points: np.ndarray) -> tuple[set[tuple[int, ...]], set[tuple[int, ...]]]:
-    """Cells and half-cells that points (N x 3, cell units) enter deeper than 2 mm."""
+_GRID = 16
+_OFFSET = 8
+
+
+def classify_points(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Masks of the cells and half-cells that points (N x 3, cell units) enter deeper than 2 mm.
+
+    The masks index a 16^3 grid of cells around the origin (coordinates -8..7): cell mask
+    (16, 16, 16) and half-cell mask (16, 16, 16, 8) (see :func:`mask_to_cells`).
+    """
     cell = np.rint(points)
     q = points - cell
     inside = np.max(np.abs(q), axis=1) < 0.5 - SHRINK_CELLS
-    cell, q = cell[inside].astype(np.int64), q[inside]
-    cells = {tuple(int(v) for v in row) for row in np.unique(cell, axis=0)}
+    idx = cell[inside].astype(np.int64) + _OFFSET
+    q = q[inside]
+    if idx.size and (idx.min() < 0 or idx.max() >= _GRID):
+        raise ValueError("swept points outside the local cloud grid")
+    keys = (idx[:, 0] * _GRID + idx[:, 1]) * _GRID + idx[:, 2]
+    cells = np.zeros(_GRID**3, dtype=bool)
+    cells[keys] = True
     in_ball = np.einsum("ij,ij->i", q, q) < (solid.RHO - SHRINK_CELLS) ** 2
     projections = q[in_ball] @ _DIAG_ARRAY.T  # (n, 8)
     rows, codes = np.nonzero(projections > SHRINK_CELLS)
-    half = np.concatenate([cell[in_ball][rows], codes[:, None]], axis=1)
-    halfcells = {tuple(int(v) for v in row) for row in np.unique(half, axis=0)} if len(half) else set()
-    return cells, halfcells
+    half = np.zeros(_GRID**3 * 8, dtype=bool)
+    half[keys[in_ball][rows] * 8 + codes] = True
+    return cells.reshape((_GRID,) * 3), half.reshape((_GRID,) * 3 + (8,))
+
+
+def mask_to_cells(mask: np.ndarray) -> np.ndarray:
+    """Rows of coordinates (cells, or cells plus code) of a mask from :func:`classify_points`."""
+    found = np.argwhere(mask).astype(np.int64)
+    found[:, :3] -= _OFFSET
+    return found
 
 
 def joint_matrices(joint_index: int, angles: np.ndarray) -> np.ndarray:
@@ -176,8 +196,8 @@ def local_sweep(kind: MetamoduleType, joint_index: int, distal_steps: tuple[int,
     delta = delta_steps * JOINTS[joint_index % 3].step_rad
     count = max(2, int(math.ceil(abs(delta) * axis_radius(base, joint_index) / opts.max_step_cells)) + 1)
     mats = joint_matrices(joint_index, np.linspace(0.0, delta, count))
-    cells: set[tuple[int, ...]] = set()
-    halfcells: set[tuple[int, ...]] = set()
+    cells = np.zeros((_GRID,) * 3, dtype=bool)
+    halfcells = np.zeros((_GRID,) * 3 + (8,), dtype=bool)
     chunk = max(1, 400_000 // len(base))
     for start in range(0, count, chunk):
         m = mats[start:start + chunk]
@@ -185,7 +205,4 @@ def local_sweep(kind: MetamoduleType, joint_index: int, distal_steps: tuple[int,
         c, h = classify_points(pts.reshape(-1, 3))
         cells |= c
         halfcells |= h
-    return LocalSweep(
-        cells=np.array(sorted(cells), dtype=np.int64).reshape(-1, 3),
-        halfcells=np.array(sorted(halfcells), dtype=np.int64).reshape(-1, 4),
-    )
+    return LocalSweep(cells=mask_to_cells(cells), halfcells=mask_to_cells(halfcells))

@@ -1,0 +1,81 @@
+"""``roombots gait eval`` and ``roombots gait random``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from roombots.cli.apps import gait_app
+from roombots.cli.common import emit_json, err_console, out_console
+from roombots.errors import GaitError, RoombotsError
+from roombots.robot.loader import load_robot
+from roombots.sim.gait import load_gait
+
+
+@gait_app.command("eval")
+def gait_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in name or robot file."),
+              gait: Path = typer.Option(..., "--gait", help="Gait file (JSON)."),
+              threads: int = typer.Option(0, help="MuJoCo threads (0: one per core)."),
+              json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
+    """Fitness, status and distance of one gait, under the evaluation settings in its file."""
+    import mujoco
+
+    from roombots.sim.engine import GaitEngine
+
+    desc = load_robot(robot)
+    gf = load_gait(gait)
+    if gf.gait.robot != desc.name:
+        raise GaitError(f"{gait}: robot: the gait is for {gf.gait.robot!r}, not {desc.name!r}")
+    if gf.settings.mujoco_version != mujoco.__version__:
+        err_console.print(f"warning: gait evaluated with MuJoCo {gf.settings.mujoco_version}, "
+                          f"this is {mujoco.__version__}")
+    engine = GaitEngine.build(desc, gf.settings, threads=threads or None)
+    engine.controller.check(gf.gait, source=str(gait))
+    result = engine.evaluate([gf.gait])[0]
+    engine.close()
+    doc = {"robot": desc.name, "fitness": result.fitness, "status": result.status,
+           "distance_m": result.distance_m, "speed_cm_s": 100 * result.fitness}
+    if json_out:
+        emit_json(doc)
+    else:
+        out_console.print(f"{desc.name}: fitness {result.fitness:.4f} m/s ({100 * result.fitness:.1f} cm/s), "
+                          f"status {result.status}, distance {result.distance_m:.3f} m", highlight=False)
+
+
+@gait_app.command("random")
+def gait_random(robot: str = typer.Argument(..., metavar="ROBOT"),
+                n: int = typer.Option(..., "-n", help="Number of random gaits."),
+                seed: int = typer.Option(..., "--seed", help="Root seed."),
+                scheduler: str = typer.Option("", "--scheduler", help="Dask scheduler address."),
+                threads: int = typer.Option(0, help="MuJoCo threads (0: one per core)."),
+                duration: float = typer.Option(12.0, help="Simulated seconds per gait (settling included)."),
+                best: Path | None = typer.Option(None, "--best", help="Write the best gait file here."),
+                json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
+    """N random gaits (all modes allowed) and their fitness."""
+    from roombots.sim.controller import GaitController
+    from roombots.sim.executors import make_executor
+    from roombots.sim.gait import GaitFile
+    from roombots.sim.random_gaits import random_gaits
+    from roombots.sim.settings import EvaluationSettings
+
+    if n <= 0:
+        raise RoombotsError(f"-n must be positive, got {n}")
+    desc = load_robot(robot)
+    settings = EvaluationSettings(duration_s=duration, settle_s=min(2.0, duration / 2))
+    gaits = random_gaits(GaitController.build(desc, settings), n, seed)
+    executor = make_executor(desc, settings, scheduler=scheduler or None, threads=threads or None)
+    with err_console.status(f"evaluating {n} gaits of {desc.name}"):
+        res = executor.evaluate(gaits)
+    executor.close()
+    k = max(range(n), key=lambda i: res[i].fitness)
+    if best is not None:
+        GaitFile(gait=gaits[k], settings=settings, result=res[k].to_json()).save(best)
+    if json_out:
+        emit_json({"robot": desc.name, "seed": seed, "fitness": [r.fitness for r in res],
+                   "status": [r.status for r in res], "best_index": k})
+        return
+    out_console.print(f"{desc.name}: best {100 * res[k].fitness:.1f} cm/s (gait {k}); "
+                      f"{sum(r.status != 'ok' for r in res)} of {n} zeroed "
+                      f"({', '.join(sorted({r.status for r in res if r.status != 'ok'})) or 'none'})",
+                      highlight=False)
