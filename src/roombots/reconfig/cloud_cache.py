@@ -1,0 +1,240 @@
+"""The collision-cloud look-up table: built once, cached on disk, composed per transition.
+
+Entries are local sweeps (``roombots.reconfig.clouds``) keyed by (type, joint, lattice steps of
+the joints distal to it, step count turned): 1295 per type cover every transition exactly.
+A transition's cloud in the canonical foot frame is the union of its sub-moves' local sweeps
+placed by exact lattice transforms, plus the cells of its start and end configurations; it
+is *self-colliding* when a moving part enters the half-cell of a standing part of the same
+metamodule (parts joined by a joint are excluded: they share a cube or a face by design).
+
+Disk file: ``clouds-v{FORMAT_VERSION}-{hash}.npz`` in the cache directory
+(``$ROOMBOTS_CACHE_DIR``, else ``$XDG_CACHE_HOME/roombots``, else ``~/.cache/roombots``). The
+hash covers the format version, the solid (RHO, sample points), the 2 mm tolerance, the joint
+and dock geometry and the sampling options, so a changed geometry never reads a stale table.
+Missing entries are computed on demand; :meth:`CloudTable.save` merges them into the file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from roombots.lattice import rotations as rot
+from roombots.lattice.cells import CELL_EDGE_M, Cell
+from roombots.lattice.transform import LatticeTransform
+from roombots.reconfig import clouds as cl
+from roombots.reconfig.motion import JointOrder, sub_moves, with_step
+from roombots.reconfig.reach import CONFIG_INDEX, CONFIGURATIONS
+from roombots.robot import solid
+from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, dock_offset, lattice_poses
+from roombots.robot.module import JOINTS
+
+FORMAT_VERSION = 1
+LocalKey = tuple[int, int, tuple[int, ...], int]
+"""(type value, joint 0..5, distal steps, delta steps)."""
+
+
+@dataclass(frozen=True)
+class TransitionCloud:
+    """Cells touched by a transition (canonical foot frame) and whether it hits itself."""
+
+    cells: frozenset[Cell]
+    self_collision: bool
+
+
+def default_cache_dir() -> Path:
+    """``$ROOMBOTS_CACHE_DIR``, else ``$XDG_CACHE_HOME/roombots``, else ``~/.cache/roombots``."""
+    if os.environ.get("ROOMBOTS_CACHE_DIR"):
+        return Path(os.environ["ROOMBOTS_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "roombots"
+
+
+def geometry_hash(options: cl.SweepOptions) -> str:
+    """Hash of everything a cloud depends on (16 hex digits)."""
+    h = hashlib.sha256()
+    params = {
+        "version": FORMAT_VERSION, "rho": solid.RHO, "tol": solid.PENETRATION_TOLERANCE_M,
+        "cell": CELL_EDGE_M, "options": asdict(options),
+        "joints": [[j.pivot, j.axis, j.lattice_steps] for j in JOINTS],
+        "docks": [dock_offset(k).matrix().tolist() for k in MetamoduleType],
+    }
+    h.update(json.dumps(params, sort_keys=True).encode())
+    for side in (-1, 1):
+        h.update(np.round(cl.solid_points(side, options), 9).tobytes())
+    return h.hexdigest()[:16]
+
+
+def _code_map(rotation: rot.Rotation) -> np.ndarray:
+    r = rot.as_array(rotation)
+    return np.array([cl.diagonal_code(tuple(int(v) for v in r @ np.array(d)))  # type: ignore[arg-type]
+                     for d in cl.DIAGONALS])
+
+
+_CODE_MAPS: dict[rot.Rotation, np.ndarray] = {r: _code_map(r) for r in rot.ROTATIONS}
+
+
+def place_cells(frame: LatticeTransform, cells: np.ndarray) -> np.ndarray:
+    """Apply an exact lattice transform to rows of cells (M, 3)."""
+    return cells @ rot.as_array(frame.rotation).T + np.asarray(frame.translation)
+
+
+def place_halfcells(frame: LatticeTransform, half: np.ndarray) -> np.ndarray:
+    """Apply an exact lattice transform to half-cells (K, 4): cells and diagonal codes."""
+    out = np.empty_like(half)
+    out[:, :3] = place_cells(frame, half[:, :3])
+    out[:, 3] = _CODE_MAPS[frame.rotation][half[:, 3]]
+    return out
+
+
+class CloudTable:
+    """Lazily filled, disk-cached table of local sweeps, and composed transition clouds."""
+
+    def __init__(self, options: cl.SweepOptions | None = None, cache_dir: Path | None = None,
+                 load: bool = True) -> None:
+        self.options = options or cl.SweepOptions()
+        self.cache_dir = cache_dir if cache_dir is not None else default_cache_dir()
+        self.hash = geometry_hash(self.options)
+        self._local: dict[LocalKey, cl.LocalSweep] = {}
+        self._transitions: dict[tuple[int, int, int, JointOrder], TransitionCloud] = {}
+        self._dirty = False
+        if load:
+            self.load()
+
+    @property
+    def path(self) -> Path:
+        """The cache file of this geometry."""
+        return self.cache_dir / f"clouds-v{FORMAT_VERSION}-{self.hash}.npz"
+
+    def __len__(self) -> int:
+        return len(self._local)
+
+    @property
+    def dirty(self) -> bool:
+        """True when entries were computed since the last load or save."""
+        return self._dirty
+
+    def local(self, kind: MetamoduleType, joint: int, distal: tuple[int, ...],
+              delta: int) -> cl.LocalSweep:
+        """The local sweep of one sub-move (computed on first use)."""
+        key = (kind.value, joint, tuple(distal), delta)
+        entry = self._local.get(key)
+        if entry is None:
+            entry = cl.local_sweep(kind, joint, tuple(distal), delta, self.options)
+            self._local[key] = entry
+            self._dirty = True
+        return entry
+
+    def transition(self, kind: MetamoduleType, start: LatticeConfiguration,
+                   end: LatticeConfiguration,
+                   order: JointOrder = JointOrder.FOOT_FIRST) -> TransitionCloud:
+        """Cloud of ``start -> end`` in the canonical foot frame (memoised)."""
+        key = (kind.value, CONFIG_INDEX[start], CONFIG_INDEX[end], order)
+        found = self._transitions.get(key)
+        if found is None:
+            found = self._compose(kind, start, end, order)
+            self._transitions[key] = found
+        return found
+
+    def _compose(self, kind: MetamoduleType, start: LatticeConfiguration,
+                 end: LatticeConfiguration, order: JointOrder) -> TransitionCloud:
+        parts: list[np.ndarray] = []
+        hits_self = False
+        config = start
+        for m in sub_moves(start, end, order):
+            poses = lattice_poses(kind, config)
+            proximal, _ = cl.JOINT_HEMI[m.joint]
+            frame = poses[proximal] @ JOINTS[m.joint % 3].step_transform(m.start)
+            sweep = self.local(kind, m.joint, config.steps[m.joint + 1:], m.delta)
+            parts.append(place_cells(frame, sweep.cells))
+            moving = set(map(tuple, place_halfcells(frame, sweep.halfcells).tolist()))
+            first_distal = cl.HEMI_NAMES.index(cl.JOINT_HEMI[m.joint][1])
+            for name in cl.HEMI_NAMES[:first_distal]:
+                if name != proximal and cl.hemisphere_halfcell(poses[name].matrix(), name) in moving:
+                    hits_self = True
+            config = with_step(config, m.joint, m.start + m.delta)
+        cells_set: set[Cell] = set()
+        from roombots.robot.metamodule import cells as config_cells
+
+        cells_set.update(config_cells(kind, start))
+        cells_set.update(config_cells(kind, end))
+        for p in parts:
+            cells_set.update((int(a), int(b), int(c)) for a, b, c in p.tolist())
+        return TransitionCloud(frozenset(cells_set), hits_self)
+
+    def load(self) -> int:
+        """Read the cache file if it matches this geometry; returns the entries read."""
+        if not self.path.exists():
+            return 0
+        try:
+            with np.load(self.path, allow_pickle=False) as data:
+                meta = json.loads(str(data["meta"]))
+                if meta.get("version") != FORMAT_VERSION or meta.get("hash") != self.hash:
+                    return 0
+                keys, co, cells, ho, half = (data[k] for k in ("keys", "cell_offsets", "cells",
+                                                              "half_offsets", "halfcells"))
+        except (OSError, ValueError, KeyError):
+            return 0
+        for i, row in enumerate(keys.tolist()):
+            kind, joint, delta, n = row[:4]
+            key = (kind, joint, tuple(row[4:4 + n]), delta)
+            self._local.setdefault(key, cl.LocalSweep(
+                cells=cells[co[i]:co[i + 1]].astype(np.int64),
+                halfcells=half[ho[i]:ho[i + 1]].astype(np.int64)))
+        return len(keys)
+
+    def save(self) -> Path:
+        """Merge the entries into the cache file (atomic replace); returns its path."""
+        self.load()  # merge what another process may have written meanwhile
+        items = sorted(self._local.items(), key=lambda kv: (kv[0][0], kv[0][1], kv[0][2], kv[0][3]))
+        keys = np.full((len(items), 9), 0, dtype=np.int16)
+        for i, ((kind, joint, distal, delta), _) in enumerate(items):
+            keys[i, :4] = (kind, joint, delta, len(distal))
+            keys[i, 4:4 + len(distal)] = distal
+        co = np.cumsum([0] + [len(v.cells) for _, v in items])
+        ho = np.cumsum([0] + [len(v.halfcells) for _, v in items])
+        cells = np.concatenate([v.cells for _, v in items] or [np.zeros((0, 3))]).astype(np.int8)
+        half = np.concatenate([v.halfcells for _, v in items] or [np.zeros((0, 4))]).astype(np.int8)
+        meta = json.dumps({"version": FORMAT_VERSION, "hash": self.hash,
+                           "options": asdict(self.options)})
+        self.cache_dir.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=self.cache_dir, suffix=".npz")
+        os.close(fd)
+        np.savez_compressed(tmp, meta=np.array(meta), keys=keys, cell_offsets=co, cells=cells,
+                            half_offsets=ho, halfcells=half)
+        os.replace(tmp, self.path)
+        self._dirty = False
+        return self.path
+
+
+def all_local_keys(kind: MetamoduleType) -> list[LocalKey]:
+    """Every local sweep of a type (1295): enough for every transition."""
+    outer, center = (-1, 0, 1), (0, 1, 2, 3)
+    import itertools
+
+    keys: list[LocalKey] = []
+    for joint in range(6):
+        ranges = [outer if (k % 3) != 1 else center for k in range(joint + 1, 6)]
+        deltas = (1, -1) if joint % 3 != 1 else (1, 2, -1)
+        for distal in itertools.product(*ranges):
+            keys.extend((kind.value, joint, tuple(distal), d) for d in deltas)
+    return keys
+
+
+def stepping_local_keys(kind: MetamoduleType, starts: list[int], ends: list[int]) -> set[LocalKey]:
+    """Local sweeps used by the transitions ``starts x ends`` (config indices), both orders."""
+    keys: set[LocalKey] = set()
+    for i in starts:
+        for j in ends:
+            for order in JointOrder:
+                config = CONFIGURATIONS[i]
+                for m in sub_moves(config, CONFIGURATIONS[j], order):
+                    keys.add((kind.value, m.joint, config.steps[m.joint + 1:], m.delta))
+                    config = with_step(config, m.joint, m.start + m.delta)
+    return keys
