@@ -13,4 +13,9 @@ Layers, bottom to top (imports flow one way, downwards):
 - ``cli``       the ``roombots`` command
 """
 
+import os
+
+# Offscreen rendering needs a GL backend chosen before mujoco is first imported (EGL: no screen).
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 __version__ = "0.1.0"

@@ -106,7 +106,14 @@ class DaskExecutor:
         if chunk < 1:
             raise RoombotsError(f"dask executor: chunk must be >= 1, got {chunk}")
         from distributed import Client
+        from distributed.comm import get_address_host_port
 
+        if not address.startswith("inproc://"):
+            try:  # before Client: a Client that failed on a malformed address hangs on exit
+                get_address_host_port(address)
+            except ValueError as exc:
+                raise RoombotsError(f"dask scheduler {address}: bad address ({exc}); "
+                                    f"expected e.g. tcp://127.0.0.1:8786") from None
         self.address = address
         self.description = description
         self.settings = settings
@@ -116,8 +123,7 @@ class DaskExecutor:
             self.client: Any = Client(address, timeout=timeout_s, set_as_default=False)
         except (OSError, TimeoutError, ValueError) as exc:
             reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-            raise RoombotsError(f"dask scheduler {address}: cannot connect within {timeout_s:g} s "
-                                f"({reason[:160]})") from None
+            raise RoombotsError(f"dask scheduler {address}: cannot connect ({reason[:200]})") from None
 
     def evaluate(self, gaits: Sequence[Gait]) -> list[GaitResult]:
         """Results in the order of ``gaits`` (one task per chunk, gathered in order)."""

@@ -24,6 +24,8 @@ from roombots.sim.gait import Gait
 from roombots.sim.settings import EvaluationSettings
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+CONTROL_BATCH = 256
+"""Gaits whose servo targets are computed in one vectorised CPG pass."""
 
 
 def default_threads() -> int:
@@ -82,15 +84,18 @@ class GaitEngine:
     def evaluate(self, gaits: Sequence[Gait]) -> list[GaitResult]:
         """Fitness of every gait, in order; never raises for an unstable simulation."""
         out: list[GaitResult] = []
-        for start in range(0, len(gaits), self.chunk):
-            out.extend(self._evaluate_chunk(gaits[start:start + self.chunk]))
+        # The CPG pass costs per call, not per gait: one pass for up to CONTROL_BATCH gaits,
+        # then the rollout in chunks that bound the recorded state's memory.
+        for start in range(0, len(gaits), CONTROL_BATCH):
+            t0 = time.perf_counter()
+            controls = self.controller.controls(gaits[start:start + CONTROL_BATCH])
+            share = (time.perf_counter() - t0) / max(len(controls), 1)
+            for c in range(0, len(controls), self.chunk):
+                t1 = time.perf_counter()
+                state, sensordata = self._rollout(controls[c:c + self.chunk])
+                seconds = time.perf_counter() - t1 + share * len(state)
+                out.extend(self.analyse(state, sensordata, seconds=seconds))
         return out
-
-    def _evaluate_chunk(self, gaits: Sequence[Gait]) -> list[GaitResult]:
-        t0 = time.perf_counter()
-        controls = self.controller.controls(gaits)
-        state, sensordata = self._rollout(controls)
-        return self.analyse(state, sensordata, seconds=time.perf_counter() - t0)
 
     def analyse(self, state: np.ndarray, sensordata: np.ndarray, *, seconds: float = 0.0) -> list[GaitResult]:
         """Fitness and status from recorded rollout outputs."""

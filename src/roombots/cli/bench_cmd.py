@@ -1,0 +1,91 @@
+"""``roombots bench eval``: the engine's evaluations per second against plain MuJoCo's.
+
+Both sides run on the very same compiled model (``engine.robot.model``), with the same steps per
+evaluation and the same threads. The engine's side is :meth:`GaitEngine.evaluate` on random gaits
+(CPG, slew limit, rollout, analysis); plain MuJoCo's is one ``mujoco.rollout`` of the same batch
+with the controls computed beforehand (no Python per step). The two alternate ``repeats``
+times and the reported ratio is the median of the per-pair ratios.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from typing import Any
+
+import typer
+
+from roombots.cli.apps import bench_app
+from roombots.cli.common import emit_json, err_console, out_console
+from roombots.errors import RoombotsError
+from roombots.robot.loader import load_robot
+
+
+def measure_eval(robot: str, *, gaits: int = 16, repeats: int = 5, duration_s: float = 4.0,
+                 threads: int = 0, seed: int = 0) -> dict[str, Any]:
+    """Engine and raw MuJoCo evaluations per second, alternating; the median ratio engine/raw."""
+    import mujoco
+    import numpy as np
+    from mujoco import rollout
+
+    from roombots.sim.engine import GaitEngine
+    from roombots.sim.random_gaits import random_gaits
+    from roombots.sim.settings import EvaluationSettings
+
+    if gaits < 1 or repeats < 1 or not duration_s > 0 or threads < 0:
+        raise RoombotsError(f"bench eval: need --gaits >= 1, --repeats >= 1, --duration > 0, --threads >= 0; "
+                            f"got {gaits}, {repeats}, {duration_s}, {threads}")
+    desc = load_robot(robot)
+    settings = EvaluationSettings(duration_s=duration_s, settle_s=min(2.0, duration_s / 2))
+    engine = GaitEngine.build(desc, settings, threads=threads or None, chunk=max(32, gaits))
+    batch = random_gaits(engine.controller, gaits, seed)
+    m = engine.robot.model
+    controls = np.ascontiguousarray(engine.controller.controls(batch))
+    init = np.tile(engine.initial_state(), (gaits, 1))
+    pool = rollout.Rollout(nthread=engine.threads)
+    datas = [mujoco.MjData(m) for _ in range(engine.threads)]
+
+    def run_engine() -> float:
+        t0 = time.perf_counter()
+        engine.evaluate(batch)
+        return gaits / (time.perf_counter() - t0)
+
+    def run_raw() -> float:
+        t0 = time.perf_counter()
+        pool.rollout(m, datas, init, controls)
+        return gaits / (time.perf_counter() - t0)
+
+    try:
+        run_engine(), run_raw()  # warm-up: thread pools, caches
+        eng, raw = [], []
+        for _ in range(repeats):
+            eng.append(run_engine())
+            raw.append(run_raw())
+    finally:
+        pool.close()
+        engine.close()
+    ratios = [e / r for e, r in zip(eng, raw, strict=True)]
+    return {"robot": desc.name, "engine_evals_per_s": statistics.median(eng),
+            "raw_evals_per_s": statistics.median(raw), "ratio": statistics.median(ratios),
+            "ratios": ratios, "threads": engine.threads, "gaits": gaits, "repeats": repeats,
+            "steps_per_eval": settings.steps, "timestep": settings.timestep_s,
+            "model_sha256": engine.robot.sha256}
+
+
+@bench_app.command("eval")
+def bench_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in name or robot file."),
+               gaits: int = typer.Option(16, "--gaits", help="Random gaits per batch."),
+               repeats: int = typer.Option(5, "--repeats", help="Alternating engine/raw pairs (median ratio)."),
+               duration: float = typer.Option(4.0, "--duration", help="Simulated seconds per evaluation."),
+               threads: int = typer.Option(0, "--threads", help="MuJoCo threads (0: one per core)."),
+               json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
+    """Evaluations per second of the gait engine against plain MuJoCo rollouts on the same model."""
+    with err_console.status(f"benchmarking {robot}: {repeats} x ({gaits} engine + {gaits} raw evaluations)"):
+        doc = measure_eval(robot, gaits=gaits, repeats=repeats, duration_s=duration, threads=threads)
+    if json_out:
+        emit_json(doc)
+        return
+    out_console.print(f"{doc['robot']}: engine {doc['engine_evals_per_s']:.2f} evals/s, raw MuJoCo "
+                      f"{doc['raw_evals_per_s']:.2f} evals/s, ratio {doc['ratio']:.3f} (median of {repeats}; "
+                      f"{doc['threads']} threads, {doc['steps_per_eval']} steps of {doc['timestep']} s)",
+                      highlight=False)

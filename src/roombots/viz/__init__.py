@@ -1,0 +1,1 @@
+"""Visualisation of simulated gaits: videos and snapshot strips (docs/gaits.md)."""
