@@ -2,10 +2,12 @@
 
 Entries are local sweeps (``roombots.reconfig.clouds``) keyed by (type, joint, lattice steps of
 the joints distal to it, step count turned): 1295 per type cover every transition exactly.
-A transition's cloud in the canonical foot frame is the union of its sub-moves' local sweeps
-placed by exact lattice transforms, plus the cells of its start and end configurations; it
-is *self-colliding* when a moving part enters the half-cell of a standing part of the same
-metamodule (parts joined by a joint are excluded: they share a cube or a face by design).
+A transition's cloud in the canonical foot frame depends on (type, start, end, joint order): it
+is the union of its sub-moves' local sweeps placed by exact lattice transforms, plus the cells
+of its start and end configurations. A sub-move is *self-colliding* when the moving part enters
+the half-cell of a standing part of the same metamodule; the one standing part joined to the
+moving part by the turning joint is excluded (they share a cube or a face by design; the other
+joined pairs and the docked pair never move relative to each other within one sub-move).
 
 Disk file: ``clouds-v{FORMAT_VERSION}-{hash}.npz`` in the cache directory
 (``$ROOMBOTS_CACHE_DIR``, else ``$XDG_CACHE_HOME/roombots``, else ``~/.cache/roombots``). The
@@ -17,9 +19,11 @@ Missing entries are computed on demand; :meth:`CloudTable.save` merges them into
 from __future__ import annotations
 
 import hashlib
+import itertools
 import json
 import os
 import tempfile
+from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -29,15 +33,33 @@ from roombots.lattice import rotations as rot
 from roombots.lattice.cells import CELL_EDGE_M, Cell
 from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig import clouds as cl
-from roombots.reconfig.motion import JointOrder, sub_moves, with_step
-from roombots.reconfig.reach import CONFIG_INDEX, CONFIGURATIONS
+from roombots.reconfig.motion import FOOT_FIRST, Order, sub_moves, with_step
+from roombots.reconfig.reach import CONFIG_INDEX
 from roombots.robot import solid
-from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, dock_offset, lattice_poses
+from roombots.robot.metamodule import (
+    LatticeConfiguration,
+    MetamoduleType,
+    dock_offset,
+    lattice_poses,
+)
+from roombots.robot.metamodule import cells as config_cells
 from roombots.robot.module import JOINTS
 
 FORMAT_VERSION = 1
+HalfCell = tuple[int, int, int, int]
+"""A half-cell: cell and signed diagonal code (``roombots.reconfig.clouds``)."""
 LocalKey = tuple[int, int, tuple[int, ...], int]
 """(type value, joint 0..5, distal steps, delta steps)."""
+
+
+@dataclass(frozen=True)
+class SubMoveCloud:
+    """Cells and half-cells the moving part touches during one sub-move (canonical frame)."""
+
+    cells: frozenset[Cell]
+    halfcells: frozenset[HalfCell]
+    self_collision: bool
+    """True when the moving part enters the half-cell of a standing part of the metamodule."""
 
 
 @dataclass(frozen=True)
@@ -45,6 +67,7 @@ class TransitionCloud:
     """Cells touched by a transition (canonical foot frame) and whether it hits itself."""
 
     cells: frozenset[Cell]
+    halfcells: frozenset[HalfCell]
     self_collision: bool
 
 
@@ -85,6 +108,14 @@ def place_cells(frame: LatticeTransform, cells: np.ndarray) -> np.ndarray:
     return cells @ rot.as_array(frame.rotation).T + np.asarray(frame.translation)
 
 
+def apply_halfcells(frame: LatticeTransform, half: Iterable[HalfCell]) -> list[HalfCell]:
+    """Apply an exact lattice transform to half-cells (pure Python, for small sets)."""
+    (r0, r1, r2), (tx, ty, tz) = frame.rotation, frame.translation
+    codes = _CODE_MAPS[frame.rotation]
+    return [(r0[0] * x + r0[1] * y + r0[2] * z + tx, r1[0] * x + r1[1] * y + r1[2] * z + ty,
+             r2[0] * x + r2[1] * y + r2[2] * z + tz, int(codes[k])) for x, y, z, k in half]
+
+
 def place_halfcells(frame: LatticeTransform, half: np.ndarray) -> np.ndarray:
     """Apply an exact lattice transform to half-cells (K, 4): cells and diagonal codes."""
     out = np.empty_like(half)
@@ -102,7 +133,9 @@ class CloudTable:
         self.cache_dir = cache_dir if cache_dir is not None else default_cache_dir()
         self.hash = geometry_hash(self.options)
         self._local: dict[LocalKey, cl.LocalSweep] = {}
-        self._transitions: dict[tuple[int, int, int, JointOrder], TransitionCloud] = {}
+        self._sub: dict[tuple[int, int, int, int], SubMoveCloud] = {}
+        self._poses: dict[tuple[int, int], dict[str, LatticeTransform]] = {}
+        self._half: dict[tuple[int, int], tuple[HalfCell, ...]] = {}
         self._dirty = False
         if load:
             self.load()
@@ -120,6 +153,15 @@ class CloudTable:
         """True when entries were computed since the last load or save."""
         return self._dirty
 
+    def add(self, key: LocalKey, sweep: cl.LocalSweep) -> None:
+        """Store a computed local sweep."""
+        self._local[key] = sweep
+        self._dirty = True
+
+    def has(self, key: LocalKey) -> bool:
+        """True when the local sweep ``key`` is in the table."""
+        return key in self._local
+
     def local(self, kind: MetamoduleType, joint: int, distal: tuple[int, ...],
               delta: int) -> cl.LocalSweep:
         """The local sweep of one sub-move (computed on first use)."""
@@ -131,42 +173,65 @@ class CloudTable:
             self._dirty = True
         return entry
 
-    def transition(self, kind: MetamoduleType, start: LatticeConfiguration,
-                   end: LatticeConfiguration,
-                   order: JointOrder = JointOrder.FOOT_FIRST) -> TransitionCloud:
-        """Cloud of ``start -> end`` in the canonical foot frame (memoised)."""
-        key = (kind.value, CONFIG_INDEX[start], CONFIG_INDEX[end], order)
-        found = self._transitions.get(key)
+    def poses(self, kind: MetamoduleType, config: LatticeConfiguration) -> dict[str, LatticeTransform]:
+        """Exact hemisphere poses in the canonical foot frame (memoised)."""
+        key = (kind.value, CONFIG_INDEX[config])
+        found = self._poses.get(key)
         if found is None:
-            found = self._compose(kind, start, end, order)
-            self._transitions[key] = found
+            found = lattice_poses(kind, config)
+            self._poses[key] = found
         return found
 
-    def _compose(self, kind: MetamoduleType, start: LatticeConfiguration,
-                 end: LatticeConfiguration, order: JointOrder) -> TransitionCloud:
-        parts: list[np.ndarray] = []
-        hits_self = False
+    def sub_move(self, kind: MetamoduleType, config: LatticeConfiguration, joint: int,
+                 delta: int) -> SubMoveCloud:
+        """Cloud of joint ``joint`` turning ``delta`` steps from ``config`` (memoised)."""
+        key = (kind.value, CONFIG_INDEX[config], joint, delta)
+        found = self._sub.get(key)
+        if found is None:
+            found = self._place(kind, config, joint, delta)
+            self._sub[key] = found
+        return found
+
+    def _place(self, kind: MetamoduleType, config: LatticeConfiguration, joint: int,
+               delta: int) -> SubMoveCloud:
+        poses = self.poses(kind, config)
+        proximal, distal = cl.JOINT_HEMI[joint]
+        frame = poses[proximal] @ JOINTS[joint % 3].step_transform(config.steps[joint])
+        sweep = self.local(kind, joint, config.steps[joint + 1:], delta)
+        cells = frozenset((int(a), int(b), int(c)) for a, b, c in place_cells(frame, sweep.cells).tolist())
+        moving = frozenset((int(a), int(b), int(c), int(d)) for a, b, c, d in
+                           place_halfcells(frame, sweep.halfcells).tolist())
+        first_distal = cl.HEMI_NAMES.index(distal)
+        hits = any(
+            name != proximal and cl.hemisphere_halfcell(poses[name].matrix(), name) in moving
+            for name in cl.HEMI_NAMES[:first_distal]
+        )
+        return SubMoveCloud(cells, moving, hits)
+
+    def transition(self, kind: MetamoduleType, start: LatticeConfiguration,
+                   end: LatticeConfiguration, order: Order = FOOT_FIRST) -> TransitionCloud:
+        """Cloud of ``start -> end`` with joints turning in ``order`` (canonical foot frame)."""
+        cells: set[Cell] = set(config_cells(kind, start)) | set(config_cells(kind, end))
+        half: set[HalfCell] = set(self.halfcells(kind, start)) | set(self.halfcells(kind, end))
+        hits = False
         config = start
         for m in sub_moves(start, end, order):
-            poses = lattice_poses(kind, config)
-            proximal, _ = cl.JOINT_HEMI[m.joint]
-            frame = poses[proximal] @ JOINTS[m.joint % 3].step_transform(m.start)
-            sweep = self.local(kind, m.joint, config.steps[m.joint + 1:], m.delta)
-            parts.append(place_cells(frame, sweep.cells))
-            moving = set(map(tuple, place_halfcells(frame, sweep.halfcells).tolist()))
-            first_distal = cl.HEMI_NAMES.index(cl.JOINT_HEMI[m.joint][1])
-            for name in cl.HEMI_NAMES[:first_distal]:
-                if name != proximal and cl.hemisphere_halfcell(poses[name].matrix(), name) in moving:
-                    hits_self = True
+            sub = self.sub_move(kind, config, m.joint, m.delta)
+            cells |= sub.cells
+            half |= sub.halfcells
+            hits = hits or sub.self_collision
             config = with_step(config, m.joint, m.start + m.delta)
-        cells_set: set[Cell] = set()
-        from roombots.robot.metamodule import cells as config_cells
+        return TransitionCloud(frozenset(cells), frozenset(half), hits)
 
-        cells_set.update(config_cells(kind, start))
-        cells_set.update(config_cells(kind, end))
-        for p in parts:
-            cells_set.update((int(a), int(b), int(c)) for a, b, c in p.tolist())
-        return TransitionCloud(frozenset(cells_set), hits_self)
+    def halfcells(self, kind: MetamoduleType, config: LatticeConfiguration) -> tuple[HalfCell, ...]:
+        """The 8 half-cells a standing configuration fills (canonical foot frame, memoised)."""
+        key = (kind.value, CONFIG_INDEX[config])
+        found = self._half.get(key)
+        if found is None:
+            poses = self.poses(kind, config)
+            found = tuple(cl.hemisphere_halfcell(poses[n].matrix(), n) for n in cl.HEMI_NAMES)
+            self._half[key] = found
+        return found
 
     def load(self) -> int:
         """Read the cache file if it matches this geometry; returns the entries read."""
@@ -216,8 +281,6 @@ class CloudTable:
 def all_local_keys(kind: MetamoduleType) -> list[LocalKey]:
     """Every local sweep of a type (1295): enough for every transition."""
     outer, center = (-1, 0, 1), (0, 1, 2, 3)
-    import itertools
-
     keys: list[LocalKey] = []
     for joint in range(6):
         ranges = [outer if (k % 3) != 1 else center for k in range(joint + 1, 6)]
@@ -227,14 +290,28 @@ def all_local_keys(kind: MetamoduleType) -> list[LocalKey]:
     return keys
 
 
-def stepping_local_keys(kind: MetamoduleType, starts: list[int], ends: list[int]) -> set[LocalKey]:
-    """Local sweeps used by the transitions ``starts x ends`` (config indices), both orders."""
-    keys: set[LocalKey] = set()
-    for i in starts:
-        for j in ends:
-            for order in JointOrder:
-                config = CONFIGURATIONS[i]
-                for m in sub_moves(config, CONFIGURATIONS[j], order):
-                    keys.add((kind.value, m.joint, config.steps[m.joint + 1:], m.delta))
-                    config = with_step(config, m.joint, m.start + m.delta)
-    return keys
+def _compute(args: tuple[LocalKey, cl.SweepOptions]) -> cl.LocalSweep:
+    (kind, joint, distal, delta), options = args
+    return cl.local_sweep(MetamoduleType(kind), joint, distal, delta, options)
+
+
+def build(table: CloudTable, kinds: list[MetamoduleType], workers: int = 1,
+          progress: Callable[[int, int], None] | None = None) -> int:
+    """Compute every missing local sweep of ``kinds``; returns how many were computed."""
+    missing = [k for kind in kinds for k in all_local_keys(kind) if k not in table._local]
+    args = [(k, table.options) for k in missing]
+    if workers > 1 and len(missing) > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            results = pool.map(_compute, args, chunksize=8)
+            for done, (key, sweep) in enumerate(zip(missing, results, strict=True), 1):
+                table.add(key, sweep)
+                if progress:
+                    progress(done, len(missing))
+    else:
+        for done, (key, arg) in enumerate(zip(missing, args, strict=True), 1):
+            table.add(key, _compute(arg))
+            if progress:
+                progress(done, len(missing))
+    return len(missing)

@@ -61,11 +61,11 @@ JOINT_HEMI: tuple[tuple[str, str], ...] = (
 class SweepOptions:
     """Sampling of a swept cloud."""
 
-    max_step_cells: float = 0.02
+    max_step_cells: float = 0.05
     """Largest displacement of any solid point between two interpolation samples, cells."""
-    surface_rays: int = 300
+    surface_rays: int = 200
     """Spiral rays of ``solid.boundary_points`` (plus the face rims)."""
-    volume_spacing: float = 0.125
+    volume_spacing: float = 0.25
     """Grid spacing of the interior volume samples, cells."""
 
 
@@ -206,3 +206,66 @@ def local_sweep(kind: MetamoduleType, joint_index: int, distal_steps: tuple[int,
         cells |= c
         halfcells |= h
     return LocalSweep(cells=mask_to_cells(cells), halfcells=mask_to_cells(halfcells))
+
+
+def chain_poses(kind: MetamoduleType, angles: np.ndarray) -> np.ndarray:
+    """(N, 8, 4, 4) continuous poses of the 8 hemispheres for N rows of six angles (foot = I)."""
+    n = len(angles)
+    out = np.zeros((n, 8, 4, 4))
+    current = np.broadcast_to(np.eye(4), (n, 4, 4)).copy()
+    dock = dock_offset_matrix(kind)
+    k = 0
+    for module in range(2):
+        if module == 1:
+            current = current @ dock
+        out[:, k] = current
+        k += 1
+        for j in range(3):
+            current = current @ joint_matrices(3 * module + j, angles[:, 3 * module + j])
+            out[:, k] = current
+            k += 1
+    return out
+
+
+def direct_sweep(kind: MetamoduleType, path: np.ndarray, options: SweepOptions | None = None,
+                 held: str = "foot") -> set[tuple[int, int, int]]:
+    """Cells touched along a path of joint angles (N, 6), all 8 hemispheres, brute force.
+
+    ``held="foot"``: the foot frame stays the identity. ``held="head"``: the head's end frame
+    stays where it is at the first sample (the pose is re-expressed from the head at each
+    sample), i.e. the metamodule hangs from its head. This is the reference the composed table
+    is tested against; it shares only the solid's sample points and the cell rule.
+    """
+    from roombots.robot.module import END_SWAP
+
+    opts = options or SweepOptions()
+    poses = chain_poses(kind, path)
+    if held == "head":
+        swap = END_SWAP.matrix()
+        head = poses[:, 7] @ swap
+        fix = head[0] @ np.linalg.inv(head)
+        poses = fix[:, None] @ poses
+    found: set[tuple[int, int, int]] = set()
+    for k, name in enumerate(HEMI_NAMES):
+        hemi = name.split("/")[1]
+        pts = solid_points(DIAGONAL_SIDE[hemi], opts) + np.asarray(CUBE_CENTRE[CUBE_OF[hemi]], float)
+        w = np.einsum("nij,pj->npi", poses[:, k, :3, :3], pts) + poses[:, k, None, :3, 3]
+        cells_mask, _ = classify_points(w.reshape(-1, 3))
+        found |= {(int(a), int(b), int(c)) for a, b, c in mask_to_cells(cells_mask).tolist()}
+    return found
+
+
+def sequential_path(start: tuple[float, ...], moves: list[tuple[int, float]],
+                    step_rad: float) -> np.ndarray:
+    """Joint angles (N, 6) of joints turning one at a time: ``moves`` = [(joint, angle), ...],
+    each sampled every ``step_rad`` (the reference path of :func:`direct_sweep`)."""
+    rows = [np.asarray(start, float)]
+    current = np.asarray(start, float)
+    for joint, angle in moves:
+        n = max(2, int(math.ceil(abs(angle) / step_rad)) + 1)
+        for f in np.linspace(0.0, 1.0, n)[1:]:
+            row = current.copy()
+            row[joint] += f * angle
+            rows.append(row)
+        current = rows[-1]
+    return np.array(rows)

@@ -48,7 +48,8 @@ class Site:
 
 def site_of_frame(frame: LatticeTransform) -> Site:
     """Site of an end frame: its outer hemisphere's cell and its connector's normal."""
-    return Site(frame.point((0, 0, 0)), frame.vector((-1, 0, 0)))
+    r = frame.rotation  # the normal is the frame's -x axis: minus the first column
+    return Site(frame.translation, (-r[0][0], -r[1][0], -r[2][0]))
 
 
 def rotation_of_frame(frame: LatticeTransform) -> int:

@@ -1,0 +1,41 @@
+"""Trace: a replay through the kinematics recovers every position; runs are deterministic."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from roombots.reconfig.forcefield import Strategy
+from roombots.reconfig.recipe import load_recipe
+from roombots.reconfig.simulation import RunConfig, run
+from roombots.reconfig.trace import TraceWriter, read_trace, replay_problems
+from roombots.robot.metamodule import MetamoduleType
+
+SMALL = load_recipe(str(Path(__file__).with_name("small.yaml")))
+
+
+def test_replay_recovers_every_position(tables, tmp_path: Path) -> None:
+    path = tmp_path / "t.jsonl"
+    run(RunConfig(recipe=SMALL, kind=MetamoduleType.SRZ, strategy=Strategy.SLOPE, seed=1),
+        tables, TraceWriter(path))
+    events = list(read_trace(path))
+    assert sum(e["event"] == "move_end" for e in events) > 3
+    assert replay_problems(events) == []
+
+
+def test_replay_detects_a_wrong_position(tables) -> None:
+    trace = TraceWriter(keep=True)
+    run(RunConfig(recipe=SMALL, kind=MetamoduleType.SRZ, strategy=Strategy.GREEDY, seed=2), tables, trace)
+    events = [dict(e) for e in trace.events]
+    moved = next(e for e in events if e["event"] == "move_end")
+    moved["cells"] = [[c[0] + 1, c[1], c[2]] for c in moved["cells"]]
+    assert replay_problems(events)
+
+
+def test_same_seed_same_trace(tables) -> None:
+    def once(seed: int) -> list[dict]:
+        trace = TraceWriter(keep=True)
+        run(RunConfig(recipe=SMALL, kind=MetamoduleType.PER, strategy=Strategy.STEP, seed=seed), tables, trace)
+        return trace.events
+
+    assert once(5) == once(5)
+    assert once(5) != once(6)
