@@ -26,7 +26,8 @@ def main() -> None:
         d = measure_eval(robot, gaits=a.gaits, repeats=a.repeats, duration_s=a.duration, threads=a.threads)
         flag = "ok" if d["ratio"] >= TARGET else f"below target {TARGET}"
         print(f"{robot:6s} engine {d['engine_evals_per_s']:7.2f}/s  raw {d['raw_evals_per_s']:7.2f}/s  "
-              f"ratio {d['ratio']:.3f} ({flag}; pairs {', '.join(f'{r:.2f}' for r in d['ratios'])}; "
+              f"ratio {d['ratio']:.3f} ({flag}; CPU-time ratio {d['cpu_ratio']:.3f}; "
+              f"pairs {', '.join(f'{r:.2f}' for r in d['ratios'])}; "
               f"{d['threads']} threads, {d['steps_per_eval']} steps)")
 
 

@@ -7,7 +7,7 @@ first runs. Everything is stored in one experiment database and resumed across s
 any time (Ctrl-C, --minutes). The report shows progress, an ETA and the best speeds beside the
 paper's best-of-runs figures (PER 11 cm/s, quad6 33 cm/s; walking at most 21 cm/s).
 
-    python benchmarks/bench_paper_budget.py [--db benchmarks/paper_budget.db] [--minutes M]
+    python benchmarks/bench_paper_budget.py [--db ~/.cache/roombots/paper_budget.db] [--minutes M]
                                             [--report] [--particles 50 --iterations 100]
 """
 
@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import time
 from pathlib import Path
 
@@ -23,6 +24,13 @@ from roombots.optimize.fig10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_s
 from roombots.optimize.store import DONE, ExperimentStore
 
 ROBOTS = ("PER", "quad6")
+
+
+def default_db() -> Path:
+    """``paper_budget.db`` in ``$ROOMBOTS_CACHE_DIR``, else ``~/.cache/roombots``: outside the
+    work tree, so a fresh checkout of the project resumes the same run."""
+    base = os.environ.get("ROOMBOTS_CACHE_DIR") or str(Path.home() / ".cache" / "roombots")
+    return Path(base) / "paper_budget.db"
 
 
 def plan(particles: int, iterations: int, duration_s: float, root: int) -> list[RunSpec]:
@@ -63,7 +71,8 @@ def report(store: ExperimentStore, specs: list[RunSpec]) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--db", type=Path, default=Path(__file__).with_name("paper_budget.db"))
+    parser.add_argument("--db", type=Path, default=default_db(),
+                        help="experiment database (default $ROOMBOTS_CACHE_DIR or ~/.cache/roombots)")
     parser.add_argument("--minutes", type=float, default=math.inf, help="stop after this wall time")
     parser.add_argument("--report", action="store_true", help="only report what is stored")
     parser.add_argument("--particles", type=int, default=50)

@@ -44,6 +44,12 @@ def test_decision_depends_on_what_it_was_told(tables) -> None:
     me = sim.bodies[0].controller
     t = sim.queue.now_s
     first = dataclasses.replace(me).decide(t)
+    for _ in range(40):  # run on to a moment where metamodule 0 would move
+        if first.action == "move":
+            break
+        sim.step()
+        t = sim.queue.now_s
+        first = dataclasses.replace(me).decide(t)
     assert first.action == "move" and first.move is not None
     # a neighbour reports standing right where the chosen move would sweep
     blocker = next(c for c in sorted(first.move.free_cells) if c not in me.cells())

@@ -21,6 +21,16 @@ seeds:
 """
 
 
+HERE = Path(__file__).parent
+BAD = [  # fixture, type, what the one-line error says
+    ("bad-yaml", "SRZ", "line 4: not valid YAML"),
+    ("bad-outside", "SRZ", "seeds[0]: cell [30, 0, 0] is outside the world"),
+    ("bad-overlap", "SRZ", "seeds[1]: overlaps seeds[0] at cell [3, 0, 0]"),
+    ("bad-shape", "PER", "seeds[0]: type PER cannot take shape S"),
+    ("bad-unreachable", "SRZ", "seeds[0]: unreachable for SRZ: no free arrival and fold"),
+]
+
+
 def _cli(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-c", "from roombots.cli.main import main; main()", *args],
                           capture_output=True, text=True, timeout=300)
@@ -73,6 +83,58 @@ def test_cli_bad_yaml_and_unreachable(tmp_path: Path) -> None:
     path.write_text(textwrap.dedent("name: [unclosed\n"))
     done = _cli("reconfig", "run", "--recipe", str(path), "--type", "SRZ")
     assert done.returncode == 2 and "not valid YAML" in done.stderr
-    done = _cli("reconfig", "run", "--recipe", "cube", "--type", "PAR")
-    assert done.returncode == 2 and "unreachable for PAR" in done.stderr
+    done = _cli("reconfig", "run", "--recipe", str(HERE / "bad-unreachable.yaml"), "--type", "SRZ")
+    assert done.returncode == 2 and "unreachable for SRZ" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("name,kind,fragment", BAD)
+def test_bad_recipe_fixtures_are_one_line_errors(tables, name: str, kind: str, fragment: str) -> None:
+    path = str(HERE / f"{name}.yaml")
+    with pytest.raises(RecipeError) as info:
+        recipe = load_recipe(path)
+        validate(recipe, MetamoduleType[kind], tables if name == "bad-unreachable" else None)
+    message = str(info.value)
+    assert message.startswith(f"recipe {path}: ") and fragment in message
+    assert "\n" not in message
+
+
+def test_unreachable_needs_the_reachability_check() -> None:
+    validate(load_recipe(str(HERE / "bad-unreachable.yaml")), MetamoduleType.SRZ)  # structure is fine
+
+
+@pytest.mark.parametrize("name,kind,fragment", BAD)
+def test_cli_bad_recipe_is_exit_2_and_one_line(monkeypatch, capsys, name: str, kind: str,
+                                               fragment: str) -> None:
+    from roombots.cli.main import main
+
+    path = str(HERE / f"{name}.yaml")
+    check = "--check" if name == "bad-unreachable" else "--no-check"  # structure is checked anyway
+    monkeypatch.setattr(sys, "argv", ["roombots", "reconfig", "run", "--recipe", path, "--type", kind,
+                                      "--json", check])
+    with pytest.raises(SystemExit) as done:
+        main()
+    out, err = capsys.readouterr()
+    assert done.value.code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and fragment in err and path in err
+
+
+@pytest.mark.parametrize("kind", [
+    MetamoduleType.SRZ,
+    pytest.param(MetamoduleType.SRS, marks=pytest.mark.slow),
+    pytest.param(MetamoduleType.PER, marks=pytest.mark.slow),
+    pytest.param(MetamoduleType.PAR, marks=pytest.mark.slow),
+])
+def test_chair_is_reachable(tables, kind: MetamoduleType) -> None:
+    recipe = load_recipe("chair-8")
+    assert set(recipe.types) == set(MetamoduleType)
+    validate(recipe, kind, tables)
+
+
+def test_chair_cells_are_the_same_for_every_type() -> None:
+    """One chair: the PAR variant tiles the same 32 cells (two L's for the panel and rail)."""
+    recipe = load_recipe("chair-8")
+    cells = {kind: sorted(c for s in recipe.seeds_for(kind) for c in s.cells) for kind in recipe.types}
+    assert all(len(v) == len(set(v)) == 32 for v in cells.values())
+    assert len({tuple(v) for v in cells.values()}) == 1
+    assert "U" not in {s.shape.value for s in recipe.seeds_for(MetamoduleType.PAR)}

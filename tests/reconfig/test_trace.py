@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from roombots.reconfig.forcefield import Strategy
+from roombots.reconfig.outcomes import DeadlockRule
 from roombots.reconfig.recipe import load_recipe
 from roombots.reconfig.simulation import RunConfig, run
 from roombots.reconfig.trace import TraceWriter, read_trace, replay_problems
@@ -39,3 +40,29 @@ def test_same_seed_same_trace(tables) -> None:
 
     assert once(5) == once(5)
     assert once(5) != once(6)
+
+
+def _par_events(tables) -> list[dict]:
+    trace = TraceWriter(keep=True)
+    run(RunConfig(recipe=SMALL, kind=MetamoduleType.PAR, strategy=Strategy.SLOPE, seed=3,
+                  rule=DeadlockRule(max_time_s=90.0)), tables, trace)
+    return [dict(e) for e in trace.events]
+
+
+def test_replay_of_a_par_run_with_waypoint_moves(tables) -> None:
+    events = _par_events(tables)
+    starts = [e for e in events if e["event"] == "move_start"]
+    assert len(starts) > 4
+    detours = [e for e in starts if len({j for j, _ in e["legs"]}) < len(e["legs"])]
+    assert detours, "PAR walks through waypoints"
+    assert all(e["order"] == [j for j, _ in e["legs"]] for e in starts)
+    assert replay_problems(events) == []
+    bad = next(i for i, e in enumerate(events) if e is detours[0])
+    legs = [list(leg) for leg in events[bad]["legs"]]
+    legs[0][1] = 3  # not one lattice step the shortest way
+    wrong = dict(events[bad], legs=legs)
+    assert any("is not one joint turning" in p
+               for p in replay_problems(events[:bad] + [wrong] + events[bad + 1:]))
+    skipped = dict(events[bad], legs=events[bad]["legs"][1:], order=events[bad]["order"][1:])
+    assert any(p.startswith(f"line {bad + 1}:")
+               for p in replay_problems(events[:bad] + [skipped] + events[bad + 1:]))

@@ -87,6 +87,29 @@ def test_slew_limit_formula():
     assert np.allclose(out[0, :, 0], [0.0, 0.4, 0.8, 0.4])
 
 
+@pytest.mark.parametrize("per_member_start", [False, True])
+def test_slew_limit_numba_equals_numpy(per_member_start: bool):
+    rng = np.random.default_rng(5)
+    targets = rng.uniform(-3, 3, size=(5, 400, 7))
+    targets[2, 100:110, 3] = np.nan  # NaN propagates through both
+    start = rng.uniform(-1, 1, size=(5, 7) if per_member_start else 7)
+    max_step = rng.uniform(0.001, 0.2, size=7)
+    compiled = slew_limit(targets, start, max_step, backend="numba")
+    reference = slew_limit(targets, start, max_step, backend="numpy")
+    np.testing.assert_allclose(compiled, reference, rtol=0, atol=1e-12)  # NaN where NaN
+    assert np.isnan(compiled[2, 100:, 3]).all() and not np.isnan(np.delete(compiled, 2, axis=0)).any()
+    # Independent truth: no step moves by more than max_step.
+    ok = np.delete(compiled, 2, axis=0)
+    steps = np.abs(np.diff(ok, axis=1))
+    assert (steps <= max_step + 1e-15).all()
+
+
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_slew_limit_formula_per_backend(backend):
+    out = slew_limit(np.array([[[0.0], [1.0], [1.0], [-1.0]]]), np.array([0.0]), np.array([0.4]), backend=backend)
+    np.testing.assert_allclose(out[0, :, 0], [0.0, 0.4, 0.8, 0.4], rtol=0, atol=1e-15)
+
+
 def test_joints_driven_by_gaits_stay_within_5_percent_of_the_speed_limit():
     """Under gravity and contacts, the slewed servo keeps joints at or below the limit; only
     impacts that back-drive the gearbox exceed it, briefly (measured: under 0.5% of samples)."""

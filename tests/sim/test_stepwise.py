@@ -38,13 +38,24 @@ def test_slew_step_repeated_equals_slew_limit() -> None:
 
 def test_without_feedback_stepwise_equals_batch_rollout(engine: GaitEngine) -> None:
     gaits = random_gaits(engine.controller, 4, seed=3)
-    batch = engine.evaluate(gaits)
+    # The stepwise loop integrates the CPG on the general path (CpgRunner); a rollout of the
+    # controls of that same path must reproduce it bit for bit: same controls, same physics,
+    # same records.
+    general = engine.controller.controls(gaits, fast=False)
+    batch = engine.analyse(*engine.simulate_controls(general))
     for fb in (None, NoFeedback()):
         step = evaluate_stepwise(engine, gaits, fb)
         for a, b in zip(batch, step, strict=True):
             assert a.status == b.status
-            assert a.fitness == b.fitness  # bit for bit: same controls, same physics, same records
+            assert a.fitness == b.fitness
             assert a.distance_m == b.distance_m
+    # The engine's own controls come from the fast CPG path: equal to round-off, and over this
+    # short run the fitness too (longer runs amplify round-off through the contacts).
+    fast = engine.controller.controls(gaits)
+    np.testing.assert_allclose(fast, general, rtol=0, atol=1e-12)
+    for a, b in zip(engine.evaluate(gaits), batch, strict=True):
+        assert a.status == b.status
+        assert a.fitness == pytest.approx(b.fitness, rel=1e-9, abs=1e-12)
 
 
 def test_contact_phase_reset_is_wired_in(engine: GaitEngine) -> None:

@@ -4,13 +4,16 @@ Both sides run on the very same compiled model (``engine.robot.model``), with th
 evaluation and the same threads. The engine's side is :meth:`GaitEngine.evaluate` on random gaits
 (CPG, slew limit, rollout, analysis); plain MuJoCo's is one ``mujoco.rollout`` of the same batch
 with the controls computed beforehand (no Python per step). The two alternate ``repeats``
-times and the reported ratio is the median of the per-pair ratios.
+times (in ABBA order) and the reported ratio is the median of the per-pair wall-clock ratios;
+``cpu_ratio`` is the same in process CPU time (all threads), which other load on the machine
+hardly moves: it tells the engine's own overhead.
 """
 
 from __future__ import annotations
 
 import statistics
 import time
+from collections.abc import Callable
 from typing import Any
 
 import typer
@@ -45,29 +48,38 @@ def measure_eval(robot: str, *, gaits: int = 16, repeats: int = 5, duration_s: f
     pool = rollout.Rollout(nthread=engine.threads)
     datas = [mujoco.MjData(m) for _ in range(engine.threads)]
 
-    def run_engine() -> float:
-        t0 = time.perf_counter()
-        engine.evaluate(batch)
-        return gaits / (time.perf_counter() - t0)
+    def timed(run: Callable[[], None]) -> tuple[float, float]:
+        """Evaluations per second of ``run()`` in wall-clock time and in CPU time (all threads)."""
+        t0, c0 = time.perf_counter(), time.process_time()
+        run()
+        return gaits / (time.perf_counter() - t0), gaits / max(time.process_time() - c0, 1e-9)
 
-    def run_raw() -> float:
-        t0 = time.perf_counter()
+    def run_engine() -> None:
+        engine.evaluate(batch)
+
+    def run_raw() -> None:
         pool.rollout(m, datas, init, controls)
-        return gaits / (time.perf_counter() - t0)
 
     try:
-        run_engine(), run_raw()  # warm-up: thread pools, caches
+        run_engine()  # warm-up: thread pools, caches
+        run_raw()
         eng, raw = [], []
-        for _ in range(repeats):
-            eng.append(run_engine())
-            raw.append(run_raw())
+        for k in range(repeats):  # pairs in alternating order (ABBA...), so that a trend in load cancels
+            if k % 2 == 0:
+                eng.append(timed(run_engine))
+                raw.append(timed(run_raw))
+            else:
+                raw.append(timed(run_raw))
+                eng.append(timed(run_engine))
     finally:
         pool.close()
         engine.close()
-    ratios = [e / r for e, r in zip(eng, raw, strict=True)]
-    return {"robot": desc.name, "engine_evals_per_s": statistics.median(eng),
-            "raw_evals_per_s": statistics.median(raw), "ratio": statistics.median(ratios),
-            "ratios": ratios, "threads": engine.threads, "gaits": gaits, "repeats": repeats,
+    ratios = [e[0] / r[0] for e, r in zip(eng, raw, strict=True)]
+    cpu_ratios = [e[1] / r[1] for e, r in zip(eng, raw, strict=True)]
+    return {"robot": desc.name, "engine_evals_per_s": statistics.median(e[0] for e in eng),
+            "raw_evals_per_s": statistics.median(r[0] for r in raw), "ratio": statistics.median(ratios),
+            "ratios": ratios, "cpu_ratio": statistics.median(cpu_ratios), "cpu_ratios": cpu_ratios,
+            "threads": engine.threads, "gaits": gaits, "repeats": repeats,
             "steps_per_eval": settings.steps, "timestep": settings.timestep_s,
             "model_sha256": engine.robot.sha256}
 
@@ -86,6 +98,7 @@ def bench_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in 
         emit_json(doc)
         return
     out_console.print(f"{doc['robot']}: engine {doc['engine_evals_per_s']:.2f} evals/s, raw MuJoCo "
-                      f"{doc['raw_evals_per_s']:.2f} evals/s, ratio {doc['ratio']:.3f} (median of {repeats}; "
+                      f"{doc['raw_evals_per_s']:.2f} evals/s, ratio {doc['ratio']:.3f} (median of {repeats}; CPU-time "
+                      f"ratio {doc['cpu_ratio']:.3f}; "
                       f"{doc['threads']} threads, {doc['steps_per_eval']} steps of {doc['timestep']} s)",
                       highlight=False)

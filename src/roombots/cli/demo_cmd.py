@@ -9,6 +9,7 @@ import typer
 
 from roombots.cli.apps import app
 from roombots.cli.common import err_console, out_console
+from roombots.reconfig.demo import demo_cube
 
 
 def check_and_render_builtins(out_dir: Path) -> list[dict[str, object]]:
@@ -97,12 +98,7 @@ def demo(out: Path = typer.Option(Path("roombots-demo"), "-o", "--out", help="Ou
     err_console.print("[bold]gait[/bold]: hybrid PSO of PER, video")
     report["hybrid"] = hybrid_per(out / "gaits", quick=quick)
     err_console.print(f"  best {100 * float(report['hybrid']['best_speed_m_s']):.1f} cm/s")  # type: ignore[index]
-    try:
-        from roombots.reconfig.demo import demo_cube  # type: ignore[import-not-found]
-    except ImportError:
-        demo_cube = None
-    if demo_cube is not None:
-        err_console.print("[bold]reconfig[/bold]: 4 SRZ metamodules assemble the cube")
-        report["reconfig"] = demo_cube(out / "reconfig")
+    err_console.print("[bold]reconfig[/bold]: 4 SRZ metamodules assemble the cube")
+    report["reconfig"] = demo_cube(out / "reconfig")
     (out / "report.json").write_text(json.dumps(report, indent=2))
     out_console.print(f"demo written to {out}/ (report.json)", highlight=False)

@@ -16,7 +16,10 @@ import numpy as np
 
 from roombots.cpg.arrays import FloatArray
 from roombots.cpg.equations import amplitude_rate, phase_rate, servo_output
+from roombots.cpg.fast import fast_path_applies, integrate_fast
+from roombots.cpg.fast_terms import run_outputs
 from roombots.cpg.feedback import Feedback, Sensors
+from roombots.cpg.jit import Backend
 from roombots.cpg.network import Network
 from roombots.cpg.schedule import Params, breakpoints, params_at, split_interval
 from roombots.errors import GaitError
@@ -173,17 +176,33 @@ def simulate(
     dt: float,
     method: Method = "rk4",
     state: CpgState | None = None,
+    fast: bool = True,
+    backend: Backend = "auto",
 ) -> Trajectory:
     """Integrate a batch of networks without feedback, all members at once.
 
     Returns theta, phi, r of shape ``(batch, steps+1, n_osc)`` at ``t_k = k dt`` for
     ``k = 0..steps`` (``steps = duration / dt``), starting from ``state`` (default: the
-    network's ``phi0``, ``r0``).
+    network's ``phi0``, ``r0``). RK4 runs without modulations take the fast path of
+    :mod:`roombots.cpg.fast` (the same steps to round-off); ``fast=False`` forces the
+    step-by-step path of :func:`advance`, which handles every case. ``backend`` picks the fast
+    path's RK4 loop: the compiled kernel (``"numba"``), the numpy reference (``"numpy"``), or the
+    kernel when numba is importable (``"auto"``).
     """
     steps = step_count(duration=duration, dt=dt, where="simulate")
     # Integration times k dt, exactly as CpgRunner counts them.
     grid = np.asarray(np.arange(steps + 1) * dt, dtype=np.float64)
     current = initial_state(network) if state is None else state
+    times = grid.copy()
+    times[-1] = duration if steps else 0.0
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r} (expected one of {METHODS})")
+    if fast and fast_path_applies(network, method):
+        phi_t, r_t = integrate_fast(network, phi0=current.phi, r0=current.r, steps=steps, dt=dt,
+                                    backend=backend)
+        phi, r = np.ascontiguousarray(phi_t.transpose(1, 0, 2)), np.ascontiguousarray(r_t.transpose(1, 0, 2))
+        theta = run_outputs(modes=network.modes, phi=phi, r=r, X=network.X)
+        return Trajectory(t=times, theta=theta, phi=phi, r=r)
     shape = (network.batch, steps + 1, network.n_osc)
     phi, r, theta = np.empty(shape), np.empty(shape), np.empty(shape)
     for k in range(steps + 1):
@@ -191,6 +210,4 @@ def simulate(
             current = advance(network, current, t=float(grid[k - 1]), dt=dt, method=method)
         phi[:, k], r[:, k] = current.phi, current.r
         theta[:, k] = outputs(network, current, float(grid[k]))
-    times = grid.copy()
-    times[-1] = duration if steps else 0.0
     return Trajectory(t=times, theta=theta, phi=phi, r=r)

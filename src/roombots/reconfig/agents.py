@@ -27,6 +27,13 @@ whole run. Its decision, in order:
 5. wait when nothing is free; after 3 such waits any free step is taken (the filters of 4 are
    dropped), which gets it out of pockets.
 
+Waypoint transitions (``roombots.reconfig.waypoints``): 2 to 4 run first with direct paths only
+(each changed joint turns once; the approach layers and mobility tables of direct steps), which
+is exactly the controller as it was before waypoint paths. Only when that finds nothing free,
+2 to 4 run again from the same state with waypoint paths allowed (layers and tables with
+detours; at each stage direct moves before waypoint moves, ``planner.PREFERENCE``). So a
+metamodule detours through waypoints only where it would otherwise have waited.
+
 After a collision (its transition aborted) it waits for news of the metamodule it hit: two
 status messages when that one has priority (lower id), one otherwise (at most 30 s).
 """
@@ -46,6 +53,7 @@ from roombots.reconfig.messages import SeedMessage, StatusMessage
 from roombots.reconfig.mobility import step_offsets, viable_states
 from roombots.reconfig.motion import Move
 from roombots.reconfig.planner import (
+    PREFERENCE,
     Candidate,
     Knowledge,
     State,
@@ -88,6 +96,9 @@ class AgentOptions:
     distance and waits when within the second, cells."""
     patience: int = 3
     """Waits of a claimed metamodule whose plan only neighbours block, before it walks on."""
+    detours: bool = True
+    """Waypoint transitions allowed, after direct ones (False: direct paths only, the controller
+    as it was before waypoint transitions)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -222,8 +233,13 @@ class Controller:
         cell of its approach layers (where a metamodule must stand to get into it)."""
         if not self.active(seed.index):
             return seed.foot.cell
-        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index))
-        feet = sorted({f.translation for f in layers[0]})
+        feet: list[Cell] = []
+        for detours in self.passes():  # the direct approach states, else those with detours
+            layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
+                                     detours=detours)
+            feet = sorted({f.translation for f in layers[0]})
+            if feet:
+                break
         if not feet:
             return seed.foot.cell
         here = np.asarray(self.state.site.cell, float)
@@ -234,21 +250,26 @@ class Controller:
         return force_vector(self.state.site.cell, [self.seed_position(seed)],
                             [m.foot.cell for m in neighbours.values()], self.options.strategy)
 
+    def passes(self) -> tuple[bool, ...]:
+        """The ``detours`` flag of each pass of a choice (``planner.PREFERENCE``)."""
+        return PREFERENCE if self.options.detours else PREFERENCE[:1]
+
     def ordered(self, knowledge: Knowledge, v: np.ndarray, walking: bool = False,
-                careful: bool = True) -> list[Candidate]:
+                careful: bool = True, detours: bool = False) -> list[Candidate]:
         """Candidate steps, best first (see the module doc).
 
         Score: the foot's displacement projected on V_f, plus the best projection of the next
         floor step from the state it leads to (look-ahead with ``mobility.step_offsets``), minus
         a penalty for revisits. Floor steps into states that cannot step on (``mobility``) are
         left out; ``walking`` keeps only steps onto upward-facing ports (the floor and the top
-        of the structure) when there are any.
+        of the structure) when there are any. The mobility tables count direct floor steps only
+        unless ``detours`` (the pass that allows waypoint paths).
         """
         foot = np.asarray(self.state.site.cell, float)
         n = float(np.linalg.norm(v))
         direction = v / n if n > 0 else np.zeros(3)
-        viable = viable_states(self.kind, self.tables.clouds)
-        offsets = step_offsets(self.kind, self.tables.clouds)
+        viable = viable_states(self.kind, self.tables.clouds, detours)
+        offsets = step_offsets(self.kind, self.tables.clouds, detours)
         reach = self.tables.reach(self.kind)
         on_floor = self.state.site.normal == FLOOR_NORMAL
 
@@ -272,7 +293,12 @@ class Controller:
         return sorted(found, key=score)
 
     def decide(self, time_s: float) -> Decision:
-        """Choose the next action from its own state and knowledge only."""
+        """Choose the next action from its own state and knowledge only.
+
+        The decision runs with direct paths only first (exactly the controller without waypoint
+        transitions); only when that finds nothing free, it runs again from the same state with
+        waypoint paths allowed (``AgentOptions.detours``), direct moves still first at each
+        stage."""
         if self.settled:
             return Decision(action="idle")
         target = self.target()
@@ -285,8 +311,6 @@ class Controller:
         knowledge = self.knowledge(target)
         v = self.field(seed, neighbours)
         vt = (float(v[0]), float(v[1]), float(v[2]))
-        ordered = self.ordered(knowledge, v)
-        claim = None if self.claimed is not None else target
         where = self.staging_point(seed, neighbours)
         if where is not None:
             gap = float(np.linalg.norm(np.subtract(self.state.site.cell, where)))
@@ -294,8 +318,26 @@ class Controller:
                 v = -v  # too close to a seed that is not active yet: back off
             elif gap <= self.options.staging_cells[1]:
                 return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
-        elif knowledge.site_available(seed.foot) or self.state.site == seed.foot:
-            plan = self.fill_plan(seed, knowledge, ordered)
+        fill = where is None and (knowledge.site_available(seed.foot) or self.state.site == seed.foot)
+        saved = (self.plan, self.blocked_waits, self.paused_by, self.stuck)
+        decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=False)
+        if decision is None and self.options.detours:
+            self.plan, self.blocked_waits, self.paused_by, self.stuck = saved
+            decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True)
+        if decision is None:
+            self.stuck += 1
+            decision = Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+        return decision
+
+    def _act(self, seed: Seed, neighbours: dict[int, StatusMessage], knowledge: Knowledge,
+             v: np.ndarray, vt: tuple[float, float, float], fill: bool,
+             detours: bool) -> Decision | None:
+        """Fill, greedy pause or walk (module doc, 2 to 5) with direct paths only, or with
+        waypoint paths too (``detours``); None when nothing is free."""
+        target = seed.index
+        claim = None if self.claimed is not None else target
+        if fill:
+            plan = self.fill_plan(seed, knowledge, v, detours)
             if plan is not None:
                 self.plan = plan[1:]
                 if not plan:
@@ -303,26 +345,26 @@ class Controller:
                 return Decision(action="move", move=plan[0], claim=claim, target=target, field=vt)
             if self.claimed is not None and self.blocked_waits < self.options.patience:
                 bare = self.knowledge_without_neighbours(target)
-                if self.fill_plan(seed, bare, self.ordered(bare, v)) is not None:
+                if self.fill_plan(seed, bare, v, detours) is not None:
                     self.blocked_waits += 1
                     return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
             self.blocked_waits = 0
         if self.options.strategy is Strategy.GREEDY and self.claimed is None and self.pause(neighbours):
             return Decision(action="pause", wait_s=self.options.pause_s, target=target, field=vt)
         careful = self.stuck < self.options.patience  # stuck for long: any free step will do
-        for cand in self.ordered(knowledge, v, walking=careful, careful=careful)[
-                : self.options.max_candidates]:
-            move = realize(self.kind, self.tables, self.state, CONFIGURATIONS[cand.index],
-                           cand.site, knowledge)
-            if move is None:
-                continue
-            if careful and not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
-                                        knowledge):
-                continue  # a step into a pocket it could not leave
-            self.stuck = 0
-            return Decision(action="move", move=move, target=target, field=vt)
-        self.stuck += 1
-        return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+        steps = self.ordered(knowledge, v, walking=careful, careful=careful, detours=detours)
+        for waypoints in PREFERENCE[: 2 if detours else 1]:  # direct steps first
+            for cand in steps[: self.options.max_candidates]:
+                move = realize(self.kind, self.tables, self.state, CONFIGURATIONS[cand.index],
+                               cand.site, knowledge, waypoints)
+                if move is None:
+                    continue
+                if careful and not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
+                                            knowledge, detours=detours):
+                    continue  # a step into a pocket it could not leave
+                self.stuck = 0
+                return Decision(action="move", move=move, target=target, field=vt)
+        return None
 
     def staging_point(self, seed: Seed, neighbours: dict[int, StatusMessage]) -> Cell | None:
         """Where an unclaimed metamodule keeps its distance from, or None when it may go in.
@@ -373,18 +415,21 @@ class Controller:
                          no_stand=frozenset(no_stand - structure),
                          sockets=frozenset(socket_sites(structure, self.world)))
 
-    def fill_plan(self, seed: Seed, knowledge: Knowledge,
-                  ordered: list[Candidate]) -> list[Move] | None:
+    def fill_plan(self, seed: Seed, knowledge: Knowledge, v: np.ndarray,
+                  detours: bool = False) -> list[Move] | None:
         """A plan filling ``seed``: the rest of the last plan if its next move is still free,
-        else a new search (``planner.plan_fill``)."""
+        else a new search (``planner.plan_fill``) through the approach layers, candidates in the
+        order of V_f ``v``; direct paths and layers only unless ``detours``."""
         if self.plan and self.plan[0].foot == self.state.foot and self.plan[0].start == self.state.config:
             nxt = self.plan[0]
-            again = realize(self.kind, self.tables, self.state, nxt.end, nxt.latch, knowledge)
+            again = realize(self.kind, self.tables, self.state, nxt.end, nxt.latch, knowledge, detours)
             if again is not None:
                 return [again, *self.plan[1:]]
-        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index))
-        return plan_fill(self.kind, self.tables, self.state, seed, knowledge, ordered,
-                         layers[: self.options.plan_depth])
+        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
+                                 detours=detours)
+        return plan_fill(self.kind, self.tables, self.state, seed, knowledge,
+                         self.ordered(knowledge, v, detours=detours),
+                         layers[: self.options.plan_depth], detours)
 
     def knowledge_without_neighbours(self, target: int) -> Knowledge:
         """Its knowledge with the neighbours' cells left out (are they what blocks it?)."""

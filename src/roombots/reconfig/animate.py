@@ -2,8 +2,9 @@
 
 Each hemisphere is drawn as its half cube (the cube cut by the diagonal plane), coloured per
 metamodule, at poses recomputed from the trace with the continuous kinematics: joints turn one
-at a time in the recorded order, in proportion to the elapsed part of the move (an aborted move
-goes half way and back). Floor ports are grey dots, seed cells faint boxes.
+at a time along the recorded legs (through the waypoints of a waypoint transition), in
+proportion to the elapsed part of the move (an aborted move goes half way and back). Floor
+ports are grey dots, seed cells faint boxes.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from roombots.reconfig.motion import angles_at
+from roombots.reconfig.motion import LegPath, Order, angles_at, transition_time_s
 from roombots.reconfig.trace import frame_from_event, read_trace
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, continuous_poses
 from roombots.robot.module import CUBE_CENTRE, CUBE_OF, DIAGONAL_SIDE
@@ -65,6 +66,13 @@ def _timelines(events: list[dict[str, Any]]) -> dict[int, list[_Segment]]:
     return lines
 
 
+def _path(event: dict[str, Any]) -> LegPath | Order:
+    """The legs of a ``move_start`` (older traces: the joint order of a direct transition)."""
+    if "legs" in event:
+        return tuple((int(j), int(d)) for j, d in event["legs"])
+    return tuple(int(j) for j in event["order"])
+
+
 def _pose_at(kind: MetamoduleType, segs: list[_Segment], t: float) -> dict[str, np.ndarray]:
     current = segs[0]
     for s in segs:
@@ -75,13 +83,12 @@ def _pose_at(kind: MetamoduleType, segs: list[_Segment], t: float) -> dict[str, 
     config = LatticeConfiguration(tuple(e["config"]))  # type: ignore[arg-type]
     if e["event"] == "move_start" and current.end is not None and t < current.t1:
         to = LatticeConfiguration(tuple(e["to"]))  # type: ignore[arg-type]
-        from roombots.reconfig.motion import transition_time_s
-
-        joint = transition_time_s(config, to)
+        path = _path(e)
+        joint = transition_time_s(config, to, path)
         f = (t - current.t0) / max(1e-9, current.t1 - current.t0)
         if current.aborted:
             f = min(f, 1.0 - f)
-        return continuous_poses(kind, angles_at(config, to, tuple(e["order"]), f * joint), frame)
+        return continuous_poses(kind, angles_at(config, to, path, f * joint), frame)
     if e["event"] == "move_start" and current.end is not None:
         e = current.end
         frame = frame_from_event(e).matrix()

@@ -2,12 +2,14 @@
 
 Entries are local sweeps (``roombots.reconfig.clouds``) keyed by (type, joint, lattice steps of
 the joints distal to it, step count turned): 1295 per type cover every transition exactly.
-A transition's cloud in the canonical foot frame depends on (type, start, end, joint order): it
-is the union of its sub-moves' local sweeps placed by exact lattice transforms, plus the cells
-of its start and end configurations. A sub-move is *self-colliding* when the moving part enters
-the half-cell of a standing part of the same metamodule; the one standing part joined to the
-moving part by the turning joint is excluded (they share a cube or a face by design; the other
-joined pairs and the docked pair never move relative to each other within one sub-move).
+A transition's cloud in the canonical foot frame depends on (type, start, end, path): it is the
+union of its legs' local sweeps (each leg one joint turning from a lattice configuration, the
+start or a waypoint) placed by exact lattice transforms, plus the cells of its start and end
+configurations (a waypoint's cells are the end of the leg into it, so they are in the union).
+A sub-move is *self-colliding* when the moving part enters the half-cell of a standing part of
+the same metamodule; the one standing part joined to the moving part by the turning joint is
+excluded (they share a cube or a face by design; the other joined pairs and the docked pair
+never move relative to each other within one sub-move).
 
 Disk file: ``clouds-v{FORMAT_VERSION}-{hash}.npz`` in the cache directory
 (``$ROOMBOTS_CACHE_DIR``, else ``$XDG_CACHE_HOME/roombots``, else ``~/.cache/roombots``). The
@@ -33,8 +35,8 @@ from roombots.lattice import rotations as rot
 from roombots.lattice.cells import CELL_EDGE_M, Cell
 from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig import clouds as cl
-from roombots.reconfig.motion import FOOT_FIRST, Order, sub_moves, with_step
-from roombots.reconfig.reach import CONFIG_INDEX
+from roombots.reconfig.motion import FOOT_FIRST, LegPath, Order, sub_moves, with_step
+from roombots.reconfig.reach import CONFIG_INDEX, reach_table
 from roombots.robot import solid
 from roombots.robot.metamodule import (
     LatticeConfiguration,
@@ -42,7 +44,6 @@ from roombots.robot.metamodule import (
     dock_offset,
     lattice_poses,
 )
-from roombots.robot.metamodule import cells as config_cells
 from roombots.robot.module import JOINTS
 
 FORMAT_VERSION = 1
@@ -69,6 +70,10 @@ class TransitionCloud:
     cells: frozenset[Cell]
     halfcells: frozenset[HalfCell]
     self_collision: bool
+
+
+PACKAGED_DIR = Path(__file__).with_name("data")
+"""Folder of the cloud table shipped with the package."""
 
 
 def default_cache_dir() -> Path:
@@ -198,20 +203,21 @@ class CloudTable:
         proximal, distal = cl.JOINT_HEMI[joint]
         frame = poses[proximal] @ JOINTS[joint % 3].step_transform(config.steps[joint])
         sweep = self.local(kind, joint, config.steps[joint + 1:], delta)
-        cells = frozenset((int(a), int(b), int(c)) for a, b, c in place_cells(frame, sweep.cells).tolist())
-        moving = frozenset((int(a), int(b), int(c), int(d)) for a, b, c, d in
-                           place_halfcells(frame, sweep.halfcells).tolist())
+        cells: frozenset[Cell] = frozenset(map(tuple, place_cells(frame, sweep.cells).tolist()))  # type: ignore[arg-type]
+        moving: frozenset[HalfCell] = frozenset(
+            map(tuple, place_halfcells(frame, sweep.halfcells).tolist()))  # type: ignore[arg-type]
         first_distal = cl.HEMI_NAMES.index(distal)
-        hits = any(
-            name != proximal and cl.hemisphere_halfcell(poses[name].matrix(), name) in moving
-            for name in cl.HEMI_NAMES[:first_distal]
-        )
+        standing = self.halfcells(kind, config)  # in HEMI_NAMES order
+        hits = any(name != proximal and standing[i] in moving
+                   for i, name in enumerate(cl.HEMI_NAMES[:first_distal]))
         return SubMoveCloud(cells, moving, hits)
 
     def transition(self, kind: MetamoduleType, start: LatticeConfiguration,
-                   end: LatticeConfiguration, order: Order = FOOT_FIRST) -> TransitionCloud:
-        """Cloud of ``start -> end`` with joints turning in ``order`` (canonical foot frame)."""
-        cells: set[Cell] = set(config_cells(kind, start)) | set(config_cells(kind, end))
+                   end: LatticeConfiguration, order: LegPath | Order = FOOT_FIRST) -> TransitionCloud:
+        """Cloud of ``start -> end`` along ``order`` (canonical foot frame): a path of legs, or
+        a joint order for its direct path."""
+        entries = reach_table(kind).entries  # the configurations' cells, computed once
+        cells: set[Cell] = set(entries[CONFIG_INDEX[start]].cells) | set(entries[CONFIG_INDEX[end]].cells)
         half: set[HalfCell] = set(self.halfcells(kind, start)) | set(self.halfcells(kind, end))
         hits = False
         config = start
@@ -233,12 +239,24 @@ class CloudTable:
             self._half[key] = found
         return found
 
+    @property
+    def packaged_path(self) -> Path:
+        """The table shipped with the package (``clouds build`` output of a release)."""
+        return PACKAGED_DIR / self.path.name
+
     def load(self) -> int:
-        """Read the cache file if it matches this geometry; returns the entries read."""
-        if not self.path.exists():
+        """Read the cache file, then the packaged table, where they match this geometry.
+
+        Returns the entries read. A file of another format version or geometry hash is ignored
+        (its name carries the hash, so a changed solid never reads a stale table).
+        """
+        return self._load_file(self.path) + self._load_file(self.packaged_path)
+
+    def _load_file(self, path: Path) -> int:
+        if not path.exists():
             return 0
         try:
-            with np.load(self.path, allow_pickle=False) as data:
+            with np.load(path, allow_pickle=False) as data:
                 meta = json.loads(str(data["meta"]))
                 if meta.get("version") != FORMAT_VERSION or meta.get("hash") != self.hash:
                     return 0
@@ -256,7 +274,7 @@ class CloudTable:
 
     def save(self) -> Path:
         """Merge the entries into the cache file (atomic replace); returns its path."""
-        self.load()  # merge what another process may have written meanwhile
+        self._load_file(self.path)  # merge what another process may have written meanwhile
         items = sorted(self._local.items(), key=lambda kv: (kv[0][0], kv[0][1], kv[0][2], kv[0][3]))
         keys = np.full((len(items), 9), 0, dtype=np.int16)
         for i, ((kind, joint, distal, delta), _) in enumerate(items):

@@ -2,11 +2,20 @@
 
 A *walking state* is a configuration seen from a foot latched to the floor whose free end also
 rests on a floor port at the foot's level (so it can be the end of a step). On an empty floor a
-step from walking state c to end configuration e is possible when some joint order keeps every
-swept cell above the floor; the new state is e reversed. The *viable* states are the largest
-set in which every state has a step to another viable state (iterated pruning): a metamodule
-avoids steps that would leave it in a state from which it could never step on. The table is a
-property of the geometry alone (like the reachability table), shared by all controllers.
+step from walking state c to end configuration e is possible when its path keeps every swept
+cell above the floor: the first such direct joint order, else the shortest such waypoint path
+(``orders.find_path``, at most ``waypoints.MAX_LEGS`` legs); the new state is e reversed. The
+*viable* states are the largest set in which every state has a step to another viable state
+(iterated pruning): a metamodule avoids steps that would leave it in a state from which it could
+never step on. Each table comes in two versions, as the controller's two passes need them
+(``planner.PREFERENCE``): ``detours=False`` counts direct steps only (each changed joint turns
+once; the table as it was before waypoint paths; PAR has none), ``detours=True`` waypoint steps
+too (PAR: 56 viable states of 64, SRS and SRZ 72 of 80 instead of 52, PER 88 of 96 instead of 72).
+
+The table is a property of the geometry alone (like the reachability table), shared by all
+controllers. Cost: the free legs on an empty floor are computed once per type (one pass over
+the 18144 legs of ``waypoints.leg_graph``), then one order search or one waypoint distance per
+pair of walking states: a few seconds per type, once per process (memoised).
 """
 
 from __future__ import annotations
@@ -16,8 +25,10 @@ from functools import lru_cache
 import numpy as np
 
 from roombots.reconfig.cloud_cache import CloudTable, SubMoveCloud
-from roombots.reconfig.orders import find_order
+from roombots.reconfig.motion import moving_joints
+from roombots.reconfig.orders import find_path
 from roombots.reconfig.reach import CONFIG_INDEX, CONFIGURATIONS, reach_table
+from roombots.reconfig.waypoints import waypoints_for
 from roombots.robot.metamodule import MetamoduleType
 
 
@@ -33,32 +44,45 @@ def _below_floor(sub: SubMoveCloud) -> bool:
 
 
 @lru_cache(maxsize=8)
-def _graph(kind: MetamoduleType, table_id: int) -> dict[int, tuple[int, ...]]:
+def _steps(kind: MetamoduleType, table_id: int) -> dict[int, tuple[tuple[int, bool], ...]]:
+    """Walking state -> (end configuration, direct?) of each floor step, ends in index order."""
     table = _TABLES[table_id]
     states = walking_states(kind)
+    floor = waypoints_for(table, kind, _below_floor)
     out = {}
     for i in states:
         ends = []
         for j in states:
-            if i != j and find_order(table, kind, CONFIGURATIONS[i], CONFIGURATIONS[j],
-                                     _below_floor) is not None:
-                ends.append(j)
+            if i == j:
+                continue
+            found = find_path(table, kind, CONFIGURATIONS[i], CONFIGURATIONS[j], _below_floor, floor)
+            if found is not None:
+                direct = len(found[0]) == len(moving_joints(CONFIGURATIONS[i], CONFIGURATIONS[j]))
+                ends.append((j, direct))
         out[i] = tuple(ends)
     return out
+
+
+@lru_cache(maxsize=16)
+def _graph(kind: MetamoduleType, table_id: int, detours: bool) -> dict[int, tuple[int, ...]]:
+    return {i: tuple(j for j, direct in ends if detours or direct)
+            for i, ends in _steps(kind, table_id).items()}
 
 
 _TABLES: dict[int, CloudTable] = {}
 
 
-def floor_steps(kind: MetamoduleType, table: CloudTable) -> dict[int, tuple[int, ...]]:
-    """Walking state -> end configurations of the steps possible on an empty floor."""
+def floor_steps(kind: MetamoduleType, table: CloudTable,
+                detours: bool = True) -> dict[int, tuple[int, ...]]:
+    """Walking state -> end configurations of the steps possible on an empty floor (direct
+    steps only unless ``detours``)."""
     _TABLES[id(table)] = table
-    return _graph(kind, id(table))
+    return _graph(kind, id(table), detours)
 
 
-@lru_cache(maxsize=8)
-def _viable(kind: MetamoduleType, table_id: int) -> frozenset[int]:
-    graph = _graph(kind, table_id)
+@lru_cache(maxsize=16)
+def _viable(kind: MetamoduleType, table_id: int, detours: bool) -> frozenset[int]:
+    graph = _graph(kind, table_id, detours)
     alive = set(graph)
     changed = True
     while changed:
@@ -70,15 +94,16 @@ def _viable(kind: MetamoduleType, table_id: int) -> frozenset[int]:
     return frozenset(alive)
 
 
-def viable_states(kind: MetamoduleType, table: CloudTable) -> frozenset[int]:
-    """Walking states from which a metamodule can step on forever on an empty floor."""
+def viable_states(kind: MetamoduleType, table: CloudTable, detours: bool = True) -> frozenset[int]:
+    """Walking states from which a metamodule can step on forever on an empty floor (with
+    direct steps only unless ``detours``)."""
     _TABLES[id(table)] = table
-    return _viable(kind, id(table))
+    return _viable(kind, id(table), detours)
 
 
-@lru_cache(maxsize=8)
-def _offsets(kind: MetamoduleType, table_id: int) -> dict[int, np.ndarray]:
-    graph = _graph(kind, table_id)
+@lru_cache(maxsize=16)
+def _offsets(kind: MetamoduleType, table_id: int, detours: bool) -> dict[int, np.ndarray]:
+    graph = _graph(kind, table_id, detours)
     entries = reach_table(kind).entries
     out = {}
     for i, ends in graph.items():
@@ -87,7 +112,9 @@ def _offsets(kind: MetamoduleType, table_id: int) -> dict[int, np.ndarray]:
     return out
 
 
-def step_offsets(kind: MetamoduleType, table: CloudTable) -> dict[int, np.ndarray]:
-    """Walking state -> canonical offsets (rows) of the new foot cell of each floor step."""
+def step_offsets(kind: MetamoduleType, table: CloudTable,
+                 detours: bool = True) -> dict[int, np.ndarray]:
+    """Walking state -> canonical offsets (rows) of the new foot cell of each floor step (direct
+    steps only unless ``detours``)."""
     _TABLES[id(table)] = table
-    return _offsets(kind, id(table))
+    return _offsets(kind, id(table), detours)

@@ -1,4 +1,4 @@
-"""Choosing the joint order of a transition: the first order whose sub-moves are all free.
+"""Choosing the path of a transition: the first free direct order, else the shortest waypoints.
 
 The joints that change turn one at a time. A metamodule searches the orders as paths through
 the subsets of already-turned joints (at most 2^6 = 64 states): from a subset, turning joint j
@@ -6,19 +6,29 @@ is allowed when its swept cells avoid every blocked cell and the sub-move does n
 metamodule itself. The search tries joints in index order (a0 first), depth first, so the order
 found is the lexicographically first free one; dead subsets are remembered, so the search
 makes at most 64 x 6 sub-move checks.
+
+``find_path`` is what a metamodule uses: the direct order of ``find_order`` when there is one
+(each changed joint once, the shortest way), else the shortest waypoint path
+(``roombots.reconfig.waypoints``: single-joint legs through lattice configurations, bounded).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 from roombots.lattice.cells import Cell
-from roombots.reconfig.cloud_cache import CloudTable, HalfCell, SubMoveCloud
-from roombots.reconfig.motion import Order, shortest_delta, with_step
+from roombots.reconfig.cloud_cache import CloudTable, HalfCell
+from roombots.reconfig.motion import (
+    LegPath,
+    Order,
+    direct_path,
+    moving_joints,
+    shortest_delta,
+    with_step,
+)
+from roombots.reconfig.reach import CONFIG_INDEX, reach_table
+from roombots.reconfig.waypoints import Blocked, Waypoints, waypoints_for
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType
 
-Blocked = Callable[[SubMoveCloud], bool]
-"""Predicate on a sub-move's cloud (canonical frame): True when it meets something."""
+__all__ = ["Blocked", "find_order", "find_path"]
 
 
 def find_order(table: CloudTable, kind: MetamoduleType, start: LatticeConfiguration,
@@ -59,8 +69,41 @@ def find_order(table: CloudTable, kind: MetamoduleType, start: LatticeConfigurat
     if found is None:
         return None
     order, cells, half = found
-    from roombots.robot.metamodule import cells as config_cells
-
-    cells |= set(config_cells(kind, start)) | set(config_cells(kind, end))
+    entries = reach_table(kind).entries  # the configurations' cells, computed once
+    cells |= set(entries[CONFIG_INDEX[start]].cells) | set(entries[CONFIG_INDEX[end]].cells)
     half |= set(table.halfcells(kind, start)) | set(table.halfcells(kind, end))
     return tuple(order), frozenset(cells), frozenset(half)
+
+
+def find_path(table: CloudTable, kind: MetamoduleType, start: LatticeConfiguration,
+              end: LatticeConfiguration, blocked: Blocked, waypoints: Waypoints | None = None,
+              detours: bool = True) -> tuple[LegPath, frozenset[Cell], frozenset[HalfCell]] | None:
+    """The path of ``start -> end`` and its cloud (canonical), or None when none is free.
+
+    First choice: the direct path of the first free order (``find_order``). Fallback, only when
+    no direct order is free: the shortest free waypoint path (``roombots.reconfig.waypoints``).
+    ``waypoints`` must describe the same ``blocked`` predicate (built from it when None); its
+    distances skip the order search where it cannot succeed (no free path, or none as short as
+    a direct one), which changes no answer. ``detours=False``: direct paths only.
+    """
+    if waypoints is not None:
+        legs = waypoints.legs(start, end)
+        if legs < 0:
+            return None
+        direct_possible = legs == len(moving_joints(start, end))
+    else:
+        direct_possible = True
+    if direct_possible:
+        found = find_order(table, kind, start, end, blocked)
+        if found is not None:
+            order, cells, half = found
+            return direct_path(start, end, order), cells, half
+    if not detours:
+        return None
+    if waypoints is None:
+        waypoints = waypoints_for(table, kind, blocked)
+    path = waypoints.path(start, end)
+    if path is None:
+        return None
+    cloud = table.transition(kind, start, end, path)
+    return path, cloud.cells, cloud.halfcells

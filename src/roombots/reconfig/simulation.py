@@ -3,12 +3,13 @@
 The simulator owns the true state of every metamodule and a seeded event queue; controllers
 only see messages. Timing: each metamodule's clock runs at its own rate (1 +- ``clock_spread``,
 drawn once) and every step takes (joint time + latch + unlatch) on that clock plus a seeded
-jitter, so knowledge can be out of date. Collisions: when a transition starts, its swept cloud
+jitter, so knowledge can be out of date; the joint time is the sum of the transition's legs (a
+waypoint path takes longer than a direct one). Collisions: when a transition starts, its swept cloud
 is checked against the cells of every standing metamodule and the clouds of every metamodule
 in motion, at hemisphere resolution (half-cells, ``roombots.reconfig.clouds``), and its end
 cells against the cells every other metamodule stands in or is moving to; on overlap the one
-starting later (this one) aborts and returns to its start (counted once), so static states
-never overlap.
+starting later (this one) aborts and returns to its start (counted once; going half way along
+its legs and back takes its joint time), so static states never overlap.
 """
 
 from __future__ import annotations
@@ -178,7 +179,8 @@ class Simulation:
         c.started(time_s)
         body.moving = move
         self.trace.write(time_s, c.ident, "move_start", to=list(move.end.steps),
-                         order=list(move.order), latch=move.latch.to_json() if move.latch else None,
+                         order=list(move.order), legs=[[j, d] for j, d in move.path],
+                         latch=move.latch.to_json() if move.latch else None,
                          duration_s=round(duration, 6), field=decision.field, target=decision.target,
                          cloud=sorted(list(x) for x in move.free_cells), **self._fields(body))
         if hits:

@@ -5,8 +5,10 @@ metamodule carry its state: ``foot_end`` ("A": module A's X0 is the foot, "B": m
 ``foot`` {cell, normal, rotation} (the latched end's site and connector rotation), ``config``
 (the six lattice steps seen from the foot), ``angles`` (the six physical joint angles A/M0 ..
 B/M2, rad) and ``cells`` (the four cells from the foot). ``move_start`` adds ``to`` (the end
-configuration), ``order``, ``latch`` (site or null), ``duration_s``, ``field`` (V_f) and
-``cloud`` (world cells of the swept cloud). Other events: ``run_start`` (parameters and the
+configuration), ``legs`` (the transition's path: [joint 0..5 seen from the foot, signed lattice
+steps] per leg, in order; a direct transition turns each changed joint once), ``order`` (the
+joints of the legs), ``latch`` (site or null), ``duration_s``, ``field`` (V_f) and ``cloud``
+(world cells of the swept cloud). Other events: ``run_start`` (parameters and the
 recipe's seeds), ``status``, ``pause``, ``wait``, ``abort`` (a collision: ``with``),
 ``move_end``, ``seed_taken``, ``seed_filled``, ``deadlock``, ``run_end``.
 """
@@ -28,6 +30,7 @@ from roombots.robot.metamodule import (
     head_frame,
     lattice_poses,
 )
+from roombots.robot.module import JOINTS
 
 
 def state_fields(kind: MetamoduleType, state: State, foot_end: str) -> dict[str, Any]:
@@ -82,13 +85,54 @@ def frame_from_event(event: dict[str, Any]) -> LatticeTransform:
     return frame_of(site, int(foot["rotation"]))
 
 
+def _leg_end(config: LatticeConfiguration, joint: int, delta: int) -> LatticeConfiguration | None:
+    """The lattice configuration after one leg, or None when it is not one lattice step of one
+    joint the shortest way (outer -1, +1 of 3 steps; center -1, +1, +2 of 4 steps)."""
+    if not 0 <= joint < 6:
+        return None
+    n = JOINTS[joint % 3].lattice_steps
+    if delta not in ((-1, 1) if n == 3 else (-1, 1, 2)):
+        return None
+    steps = list(config.steps)
+    value = (steps[joint] + delta) % n
+    steps[joint] = value - 3 if n == 3 and value == 2 else value
+    return LatticeConfiguration(tuple(steps))  # type: ignore[arg-type]
+
+
+def _legs_problems(kind: MetamoduleType, e: dict[str, Any], line: int) -> list[str]:
+    """Checks of a ``move_start``'s legs: each a single-joint lattice step the shortest way,
+    together leading from ``config`` to ``to``, with every waypoint's cells (recomputed from the
+    kinematics at the recorded foot) inside the recorded cloud."""
+    config = LatticeConfiguration(tuple(e["config"]))  # type: ignore[arg-type]
+    legs = e.get("legs")
+    if legs is None:
+        return [f"line {line}: move_start has no legs"]
+    if [int(j) for j, _ in legs] != list(e.get("order", [])):
+        return [f"line {line}: order {e.get('order')} is not the joints of the legs {legs}"]
+    frame = frame_from_event(e)
+    cloud = {tuple(c) for c in e.get("cloud", [])}
+    for k, (joint, delta) in enumerate(legs):
+        nxt = _leg_end(config, int(joint), int(delta))
+        if nxt is None:
+            return [f"line {line}: leg {k} {[joint, delta]} is not one joint turning one lattice "
+                    "step the shortest way"]
+        config = nxt
+        if cloud and not set(cells(kind, config, frame)) <= cloud:
+            return [f"line {line}: waypoint {k} {list(config.steps)} lies outside the cloud"]
+    if list(config.steps) != list(e["to"]):
+        return [f"line {line}: legs lead to {list(config.steps)}, not to {e['to']}"]
+    return []
+
+
 def replay_problems(events: list[dict[str, Any]]) -> list[str]:
     """Recompute every recorded position from the kinematics; list the disagreements.
 
     Checks that the cells follow from the foot frame and configuration, that the physical
     angles are the configuration seen from the recorded foot end (module A's outer0 frame
-    recomputed from the other end when the foot is B), and that each ``move_end`` is the head
-    frame of the ``move_start`` it ends (a step) or the same foot (a fold).
+    recomputed from the other end when the foot is B), that each ``move_start``'s legs are
+    single-joint lattice steps leading to its ``to`` through waypoints inside its cloud, and
+    that each ``move_end`` is the head frame of the ``move_start`` it ends (a step) or the same
+    foot (a fold).
     """
     problems: list[str] = []
     start = next((e for e in events if e["event"] == "run_start"), None)
@@ -117,6 +161,7 @@ def replay_problems(events: list[dict[str, Any]]) -> list[str]:
             del poses
         if e["event"] == "move_start":
             pending[e["id"]] = e
+            problems.extend(_legs_problems(kind, e, i + 1))
         elif e["event"] == "move_end" and e["id"] in pending:
             s = pending.pop(e["id"])
             to = LatticeConfiguration(tuple(s["to"]))  # type: ignore[arg-type]

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from roombots.cpg import CpgTopology, Network, gait_network, mode_codes, simulate
+from roombots.cpg.jit import Backend, njit, use_numba
 from roombots.robot.assembly import actuated_neighbours
 from roombots.robot.description import RobotDescription
 from roombots.robot.module import JOINT_BY_NAME
@@ -27,18 +28,55 @@ def robot_topology(desc: RobotDescription) -> CpgTopology:
     return CpgTopology(oscillators=tuple(desc.actuated), edges=tuple(edges))
 
 
-def slew_limit(targets: np.ndarray, start: np.ndarray, max_step: np.ndarray) -> np.ndarray:
+def slew_limit(targets: np.ndarray, start: np.ndarray, max_step: np.ndarray, *,
+               backend: Backend = "auto") -> np.ndarray:
     """Servo firmware slew: each step the target moves at most ``speed limit x dt``.
 
     u_k = u_{k-1} + clip(theta_k - u_{k-1}, -omega_max dt, +omega_max dt),  u_{-1} = start.
     ``targets`` (batch, steps, n), ``start`` (n,) or (batch, n), ``max_step`` (n,).
+    The recurrence runs step by step (it is not associative): one compiled loop
+    (``backend="numba"``, the default when numba is importable) or four in-place numpy calls per
+    step (``"numpy"``, the reference); both clip as ``minimum(maximum(x, -m), m)``, exactly
+    ``np.clip`` (NaN propagates), and give the same numbers bit for bit.
     """
-    out = np.empty_like(targets)
-    current = np.broadcast_to(start, targets[:, 0].shape).astype(float)
-    for k in range(targets.shape[1]):
-        current = current + np.clip(targets[:, k] - current, -max_step, max_step)
-        out[:, k] = current
-    return out
+    shape = targets[:, 0].shape
+    upper = np.broadcast_to(np.asarray(max_step, dtype=float), shape).copy()  # same shapes: numpy's fast loops
+    current = np.array(np.broadcast_to(start, shape), dtype=float, order="C")  # own C-ordered buffer
+    if use_numba(backend):
+        theta = np.ascontiguousarray(targets, dtype=float)
+        out = np.empty_like(theta)
+        _slew_kernel(theta, out, current, upper)
+        return out
+    lower = -upper
+    steps = np.ascontiguousarray(targets.transpose(1, 0, 2), dtype=float)  # time-major, slewed in place
+    move = np.empty_like(current)
+    sub, maximum, minimum, add = np.subtract, np.maximum, np.minimum, np.add
+    for step in steps:
+        sub(step, current, move)
+        maximum(move, lower, out=move)
+        minimum(move, upper, out=move)
+        add(current, move, current)
+        step[...] = current
+    return steps.transpose(1, 0, 2).copy()
+
+
+@njit
+def _slew_kernel(theta, out, current, upper):  # type: ignore[no-untyped-def]
+    """The slew recurrence of ``theta`` into ``out`` (batch, steps, n); ``current`` (batch, n) holds
+    u_{-1} (overwritten), ``upper`` (batch, n) the largest step."""
+    batch, steps, n = out.shape
+    for b in range(batch):
+        u = current[b]
+        m = upper[b]
+        for k in range(steps):
+            for o in range(n):  # independent chains side by side, memory in order
+                move = theta[b, k, o] - u[o]
+                if move < -m[o]:  # maximum(move, -m); a NaN move stays NaN
+                    move = -m[o]
+                if move > m[o]:  # minimum(move, m)
+                    move = m[o]
+                u[o] = u[o] + move
+                out[b, k, o] = u[o]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -79,17 +117,23 @@ class GaitController:
         return np.array([JOINT_BY_NAME[j.split("/")[1]].speed_limit_rad_s * self.settings.timestep_s
                          for j in self.description.joints])
 
-    def controls(self, gaits: Sequence[Gait]) -> np.ndarray:
+    def controls(self, gaits: Sequence[Gait], *, fast: bool = True, backend: Backend = "auto") -> np.ndarray:
         """Servo targets of every joint at every step: (batch, steps, n_joints), rad.
 
         Step k applies theta(t_k) of the CPG (t_k = k dt) to the actuated joints, slewed at the
-        speed limit; the other joints hold their initial angle.
+        speed limit; the other joints hold their initial angle (the slew leaves them there, so
+        only the actuated joints are slewed). ``fast=False`` integrates the CPG on the general
+        step-by-step path instead of the fast one (equal to round-off; see roombots.cpg.fast);
+        ``backend`` picks the compiled (``"numba"``) or numpy loops of the fast path and the slew.
         """
         s = self.settings
-        traj = simulate(self.network(gaits), duration=(s.steps - 1) * s.timestep_s, dt=s.timestep_s)
+        traj = simulate(self.network(gaits), duration=(s.steps - 1) * s.timestep_s, dt=s.timestep_s,
+                        fast=fast, backend=backend)
         joints = self.description.joints
         initial = np.array([self.description.initial_angle(j) for j in joints])
-        targets = np.broadcast_to(initial, (len(gaits), s.steps, len(joints))).copy()
         columns = [joints.index(j) for j in self.description.actuated]
-        targets[:, :, columns] = traj.theta
-        return slew_limit(targets, initial, self.max_step())
+        targets = np.empty((len(gaits), s.steps, len(joints)))
+        targets[...] = initial
+        targets[:, :, columns] = slew_limit(traj.theta, initial[columns], self.max_step()[columns],
+                                                 backend=backend)
+        return targets

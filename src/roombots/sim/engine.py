@@ -44,6 +44,7 @@ class GaitEngine:
     """Gaits simulated per rollout call (memory: chunk x steps x state size doubles)."""
     _pool: rollout.Rollout | None = field(default=None, repr=False)
     _datas: list[mujoco.MjData] = field(default_factory=list, repr=False)
+    _initial: np.ndarray | None = field(default=None, repr=False)
 
     @classmethod
     def build(cls, description: RobotDescription, settings: EvaluationSettings | None = None, *,
@@ -60,13 +61,15 @@ class GaitEngine:
         return self.controller.settings
 
     def initial_state(self) -> np.ndarray:
-        """Full physics state at qpos0 (the robot's initial pose on the floor)."""
-        m = self.robot.model
-        d = mujoco.MjData(m)
-        mujoco.mj_forward(m, d)
-        state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
-        mujoco.mj_getState(m, d, state, STATE_SPEC)
-        return state
+        """Full physics state at qpos0 (the robot's initial pose on the floor); a fresh copy."""
+        if self._initial is None:
+            m = self.robot.model
+            d = mujoco.MjData(m)
+            mujoco.mj_forward(m, d)
+            state = np.empty(mujoco.mj_stateSize(m, STATE_SPEC))
+            mujoco.mj_getState(m, d, state, STATE_SPEC)
+            self._initial = state  # computed once: an MjData and mj_forward cost about 0.5 ms
+        return self._initial.copy()
 
     def _rollout(self, controls: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         m = self.robot.model

@@ -6,8 +6,9 @@ floor contacts, body orientation); the CPG advances from t_{k-1} to t_k with the
 t_{k-1} held over the step (sample and hold, :class:`roombots.cpg.CpgRunner`; k = 0 uses the
 initial outputs); the servo targets are slewed at the speed limit (:func:`slew_step`), written
 to ``ctrl``, and ``mj_step2`` integrates. What is recorded after step k (state, ``sensordata``)
-is what :mod:`mujoco.rollout` records, so with ``feedback=None`` the results equal
-:meth:`roombots.sim.engine.GaitEngine.evaluate` exactly.
+is what :mod:`mujoco.rollout` records, so with ``feedback=None`` the results equal a rollout of
+the general-path targets ``GaitController.controls(gaits, fast=False)`` exactly
+(:meth:`roombots.sim.engine.GaitEngine.evaluate` uses the fast path, equal to round-off).
 """
 
 from __future__ import annotations
