@@ -55,3 +55,14 @@ def test_random_runs_keep_the_invariants(tables, seed, kind, strategy) -> None:
             assert classify([tuple(c) for c in filled[frozenset(s.cells)]["cells"]]) is s.shape
     assert result.collisions >= 0 and len(result.moves_per_metamodule) == 2
     assert Shape.L in {s.shape for s in SMALL.seeds}
+
+
+def test_explicit_feet_outside_the_world_or_overlapping_are_a_recipe_error(tables) -> None:
+    import pytest
+
+    from roombots.errors import RecipeError
+
+    for feet in (((7, 11),), ((2, 2), (2, 2))):  # small.yaml's floor ends at y = 10
+        config = RunConfig(recipe=SMALL, kind=MetamoduleType.SRZ, strategy=Strategy.SLOPE, seed=0, feet=feet)
+        with pytest.raises(RecipeError, match="outside the world or overlaps"):
+            run(config, tables)

@@ -28,7 +28,7 @@ from roombots.reconfig.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
 from roombots.reconfig.outcomes import DeadlockRule, ProgressTracker, RunResult
 from roombots.reconfig.planner import Tables
 from roombots.reconfig.recipe import Recipe
-from roombots.reconfig.start import lying_state, start_states
+from roombots.reconfig.start import start_states, states_at
 from roombots.reconfig.trace import TraceWriter, state_fields
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.metamodule import cells as config_cells
@@ -103,8 +103,7 @@ class Simulation:
         options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth)
         n = config.metamodules or config.recipe.start.metamodules
         if config.feet is not None:
-            states = [lying_state(config.kind, (x, y, 0), config.recipe.start.direction)
-                      for x, y in config.feet]
+            states = states_at(config.kind, config.recipe, list(config.feet))
         else:
             states = start_states(config.kind, config.recipe, n, config.shift)
         self.bodies = [

@@ -40,11 +40,19 @@ def start_states(kind: MetamoduleType, recipe: Recipe, count: int,
                  shift: tuple[int, int] = (0, 0)) -> list[State]:
     """States of ``count`` metamodules in the recipe's start layout, shifted by ``shift``."""
     s = recipe.start
+    feet = [(s.origin[0] + shift[0] + i * s.spacing[0], s.origin[1] + shift[1] + i * s.spacing[1])
+            for i in range(count)]
+    return states_at(kind, recipe, feet)
+
+
+def states_at(kind: MetamoduleType, recipe: Recipe, feet: list[tuple[int, int]]) -> list[State]:
+    """Lying states with their feet at the floor cells ``feet`` (x, y), bodies along the recipe's
+    start direction; a RecipeError when one leaves the world or overlaps another."""
+    s = recipe.start
     out = []
     taken: set[Cell] = set()
-    for i in range(count):
-        foot = (s.origin[0] + shift[0] + i * s.spacing[0], s.origin[1] + shift[1] + i * s.spacing[1], 0)
-        state = lying_state(kind, foot, s.direction)
+    for i, (x, y) in enumerate(feet):
+        state = lying_state(kind, (x, y, 0), s.direction)
         cells = apply(state.foot, reach_table(kind).entries[_index(state)].cells)
         for c in cells:
             if not recipe.world.free(c) or c in taken:
