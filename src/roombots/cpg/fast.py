@@ -158,7 +158,7 @@ def _advance(buf: _Buffers, weights: FloatArray, out: FloatArray) -> None:
     moving, half_drift, full_drift = buf.moving, buf.half_drift, buf.full_drift
     c1, c2, c3, c4 = buf.coupling
     # Bound ndarray.dot methods: the same products as np.dot without its Python-level dispatcher.
-    scatter_first, diff1, diff2, diff3 = flat.dot, c1.dot, c2.dot, c3.dot
+    scatter_first = flat.dot
     third = np.full(c1.shape, 1.0 / 3.0)  # an array of the same shape: numpy's fast loop
 
     def scatter(c: FloatArray) -> None:  # only for networks with more than two pulls onto one oscillator
@@ -166,39 +166,27 @@ def _advance(buf: _Buffers, weights: FloatArray, out: FloatArray) -> None:
             flat.dot(layer, extra)
             add(c, extra, c)
 
+    def pull(source: FloatArray, w: FloatArray, c: FloatArray) -> None:  # c_s from sin(A^(s))
+        sin(source, sines)
+        mul(bcast, w, pulls)
+        scatter_first(first_layer, c)
+        if more_layers:
+            scatter(c)
+
+    def next_args(c: FloatArray, difference: FloatArray, drift: FloatArray) -> None:  # A^(s+1)
+        c.dot(difference, ar)
+        if moving:
+            add(ar, drift, ar)
+        add(args, ar, sa)
+
     for (w1, w2, w3, w4), total in zip(weights, out, strict=True):
-        sin(args, sines)
-        mul(bcast, w1, pulls)
-        scatter_first(first_layer, c1)
-        if more_layers:
-            scatter(c1)
-        diff1(diff, ar)
-        if moving:
-            add(ar, half_drift, ar)
-        add(args, ar, sa)
-        sin(sa, sines)
-        mul(bcast, w2, pulls)
-        scatter_first(first_layer, c2)
-        if more_layers:
-            scatter(c2)
-        diff2(half_diff, ar)
-        if moving:
-            add(ar, half_drift, ar)
-        add(args, ar, sa)
-        sin(sa, sines)
-        mul(bcast, w3, pulls)
-        scatter_first(first_layer, c3)
-        if more_layers:
-            scatter(c3)
-        diff3(diff, ar)
-        if moving:
-            add(ar, full_drift, ar)
-        add(args, ar, sa)
-        sin(sa, sines)
-        mul(bcast, w4, pulls)
-        scatter_first(first_layer, c4)
-        if more_layers:
-            scatter(c4)
+        pull(args, w1, c1)
+        next_args(c1, diff, half_drift)
+        pull(sa, w2, c2)
+        next_args(c2, half_diff, half_drift)
+        pull(sa, w3, c3)
+        next_args(c3, diff, full_drift)
+        pull(sa, w4, c4)
         add(c1, c2, total)
         add(total, c3, total)
         mul(total, third, total)

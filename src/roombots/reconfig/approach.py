@@ -119,13 +119,8 @@ def approach_states(kind: MetamoduleType, tables: Tables, seed: Seed,
             if fold(kind, tables, State(frame, CONFIGURATIONS[entry.index]), seed, knowledge,
                     detours) is None:
                 continue
-            end = CONFIG_INDEX[CONFIGURATIONS[entry.index].reversed()]
-            backs = steps_into(kind, tables, prev_frame, end, knowledge, detours)
-            if backs:
-                out.setdefault(prev_frame, set()).update(backs)
-    result = {f: frozenset(v) for f, v in out.items()}
-    _APPROACH[key] = result
-    return result
+            _add_steps_into(out, kind, tables, prev_frame, entry.index, knowledge, detours)
+    return _memoise(key, out)
 
 
 def predecessors(kind: MetamoduleType, tables: Tables, layer: Approach,
@@ -143,10 +138,23 @@ def predecessors(kind: MetamoduleType, tables: Tables, layer: Approach,
     for frame, configs in layer.items():
         for a in configs:
             prev_frame = compose(frame, reach.entries[a].head)
-            end = CONFIG_INDEX[CONFIGURATIONS[a].reversed()]
-            backs = steps_into(kind, tables, prev_frame, end, knowledge, detours)
-            if backs:
-                out.setdefault(prev_frame, set()).update(backs)
+            _add_steps_into(out, kind, tables, prev_frame, a, knowledge, detours)
+    return _memoise(key, out)
+
+
+def _add_steps_into(out: dict[LatticeTransform, set[int]], kind: MetamoduleType, tables: Tables,
+                    prev_frame: LatticeTransform, config_index: int, knowledge: Knowledge,
+                    detours: bool) -> None:
+    """Add to ``out[prev_frame]`` the latched configurations at ``prev_frame`` from which a free
+    transition reaches the reverse of configuration ``config_index`` (the state that lands with
+    its new foot where ``config_index`` is seen from)."""
+    end = CONFIG_INDEX[CONFIGURATIONS[config_index].reversed()]
+    backs = steps_into(kind, tables, prev_frame, end, knowledge, detours)
+    if backs:
+        out.setdefault(prev_frame, set()).update(backs)
+
+
+def _memoise(key: tuple[object, ...], out: dict[LatticeTransform, set[int]]) -> Approach:
     result = {f: frozenset(v) for f, v in out.items()}
     _APPROACH[key] = result
     return result
