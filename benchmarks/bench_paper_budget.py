@@ -4,26 +4,44 @@ Runs per robot: hybrid PSO in the fully hybrid mode with 3 seeds; with 1 seed ea
 and random search (fully hybrid) and hybrid PSO in the other three modes. Seeds are those of
 ``roombots reproduce fig10`` (run r: ``run_seed(root, r)``), so the hybrid runs are Fig. 10's
 first runs. Everything is stored in one experiment database and resumed across sessions; stop
-any time (Ctrl-C, --minutes). The report shows progress, an ETA and the best speeds beside the
-paper's best-of-runs figures (PER 11 cm/s, quad6 33 cm/s; walking at most 21 cm/s).
+any time (SIGTERM or Ctrl-C in a terminal, --minutes: a run loses at most its current
+iteration). The report shows progress, an ETA per robot and the best speeds beside the paper's
+best-of-runs figures (PER 11 cm/s, quad6 33 cm/s; walking at most 21 cm/s). ``--fine`` also
+re-simulates each run's best gait at its own timestep (it must reproduce the stored speed
+exactly) and at a quarter of it, and prints the fine/coarse speed ratio; ``--json`` prints the
+whole report as one JSON document on stdout.
 
     python benchmarks/bench_paper_budget.py [--db ~/.cache/roombots/paper_budget.db] [--minutes M]
-                                            [--report] [--particles 50 --iterations 100]
+                                            [--report] [--fine] [--json]
+                                            [--particles 50 --iterations 100]
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
 import math
 import os
+import signal
+import sys
 import time
 from pathlib import Path
+from typing import Any
 
-from roombots.optimize.experiment import Experiment, RunSpec
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+from roombots.optimize.experiment import Experiment, RunSpec, best_gait_file
 from roombots.optimize.fig10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_seed
 from roombots.optimize.store import DONE, ExperimentStore
+from roombots.robot.loader import load_robot
+from roombots.sim.engine import GaitEngine
+from roombots.sim.gait import Gait
+from roombots.sim.settings import EvaluationSettings
 
 ROBOTS = ("PER", "quad6")
+FINE_FACTOR = 4
+"""The timestep check divides the timestep by this."""
 
 
 def default_db() -> Path:
@@ -47,26 +65,160 @@ def plan(particles: int, iterations: int, duration_s: float, root: int) -> list[
     return specs
 
 
-def report(store: ExperimentStore, specs: list[RunSpec]) -> None:
-    """Progress, ETA and best speeds per run."""
-    total = sum(s.particles * s.iterations for s in specs)
-    done_evals, seconds = 0, 0.0
-    print(f"{'robot':6} {'mode':16} {'optimizer':10} {'seed':>10} {'evals':>11} {'best cm/s':>9} {'paper':>7}")
+def speed_at(gait: Gait, settings: EvaluationSettings) -> tuple[float, str]:
+    """(speed m/s, status) of one gait simulated under these settings."""
+    engine = GaitEngine.build(load_robot(gait.robot), settings)
+    try:
+        r = engine.evaluate([gait])[0]
+    finally:
+        engine.close()
+    return r.fitness, r.status
+
+
+def timestep_check(store: ExperimentStore, run_id: int) -> dict[str, Any]:
+    """The run's best gait re-simulated at its timestep and at a quarter of it."""
+    gf, best = best_gait_file(store, run_id)
+    coarse, coarse_status = speed_at(gf.gait, gf.settings)
+    fine_settings = dataclasses.replace(gf.settings, timestep_s=gf.settings.timestep_s / FINE_FACTOR)
+    fine, fine_status = speed_at(gf.gait, fine_settings)
+    return {"stored_m_s": best.fitness, "resimulated_m_s": coarse, "reproduces": coarse == best.fitness,
+            "fine_m_s": fine, "fine_status": fine_status, "coarse_status": coarse_status,
+            "fine_over_coarse": fine / coarse if coarse > 0 else math.nan,
+            "timestep_s": gf.settings.timestep_s}
+
+
+def type_counts(modes: dict[str, str]) -> dict[str, int]:
+    """How many joints of a gait take each movement type."""
+    counts: dict[str, int] = {}
+    for t in modes.values():
+        counts[t] = counts.get(t, 0) + 1
+    return dict(sorted(counts.items()))
+
+
+def collect(store: ExperimentStore, specs: list[RunSpec], *, fine: bool) -> list[dict[str, Any]]:
+    """One row per planned run: progress, best speed, the paper's figure, the timestep check."""
+    rows = []
     for s in specs:
         run_id = store.find_run(s.to_json())
-        n = 0 if run_id is None else store.count(run_id)
         best = None if run_id is None else store.best(run_id)
-        done_evals += n
-        seconds += 0.0 if run_id is None else store.seconds(run_id)
-        paper = PAPER_BEST_M_S.get((s.robot, s.mode))
-        status = "" if run_id is None else (" done" if store.run(run_id).status == DONE else "")
-        print(f"{s.robot:6} {s.mode:16} {s.optimizer:10} {s.seed:>10} {n:>5}/{s.particles * s.iterations:<5} "
-              f"{'-' if best is None else f'{100 * best.fitness:.2f}':>9} "
-              f"{'' if paper is None else f'{100 * paper:.0f}':>7}{status}")
-    rate = done_evals / seconds if seconds > 0 else math.nan
-    eta = (total - done_evals) / rate if rate > 0 else math.inf
-    print(f"{done_evals}/{total} evaluations, {rate:.1f} eval/s (simulation time), "
-          f"ETA {eta / 3600:.2f} h; paper: walking at most {100 * PAPER_WALKING_MAX_M_S:.0f} cm/s (quad6)")
+        row: dict[str, Any] = {
+            "robot": s.robot, "mode": s.mode, "optimizer": s.optimizer, "seed": s.seed, "run_id": run_id,
+            "evaluations": 0 if run_id is None else store.count(run_id), "budget": s.particles * s.iterations,
+            "seconds": 0.0 if run_id is None else store.seconds(run_id),
+            "done": run_id is not None and store.run(run_id).status == DONE,
+            "best_m_s": None if best is None else best.fitness,
+            "best_types": None if best is None else type_counts(best.modes),
+            "paper_best_m_s": PAPER_BEST_M_S.get((s.robot, s.mode)) if s.optimizer == "hybrid-pso" else None}
+        if fine and run_id is not None and best is not None:
+            row["timestep"] = timestep_check(store, run_id)
+        rows.append(row)
+    return rows
+
+
+def progress_by_robot(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]:
+    """Per robot: evaluations done and planned, evaluations per second of stored wall time, ETA."""
+    out = {}
+    for robot in ROBOTS:
+        mine = [r for r in rows if r["robot"] == robot]
+        done = sum(r["evaluations"] for r in mine)
+        seconds = sum(r["seconds"] for r in mine)
+        rate = done / seconds if seconds > 0 else math.nan
+        left = sum(r["budget"] for r in mine) - done
+        out[robot] = {"evaluations": done, "budget": done + left, "evals_per_s": rate,
+                      "eta_h": 0.0 if left == 0 else (left / rate / 3600 if rate > 0 else math.inf)}
+    return out
+
+
+def hybrid_claim(rows: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """The paper's claim, "fully hybrid is never worse than the other modes on average", per
+    robot and restricted mode (finished runs only): the mean best speed of the fully hybrid PSO's
+    seeds against the mode's run (one seed here), and the same seed's hybrid run beside it."""
+    out: dict[str, dict[str, Any]] = {}
+    for robot in ROBOTS:
+        hybrid = {r["seed"]: r["best_m_s"] for r in rows
+                  if r["robot"] == robot and r["mode"] == "hybrid" and r["optimizer"] == "hybrid-pso" and r["done"]}
+        for r in rows:
+            if r["robot"] != robot or r["mode"] == "hybrid" or not r["done"] or not hybrid:
+                continue
+            mean = sum(hybrid.values()) / len(hybrid)
+            out[f"{robot} {r['mode']}"] = {"hybrid_mean_m_s": mean, "hybrid_seeds": len(hybrid),
+                                           "hybrid_same_seed_m_s": hybrid.get(r["seed"]),
+                                           "mode_m_s": r["best_m_s"], "hybrid_not_worse": mean >= r["best_m_s"]}
+    return out
+
+
+def cm(v: float | None) -> str:
+    """A speed in cm/s for the table, '-' when missing."""
+    return "-" if v is None else f"{100 * v:.2f}"
+
+
+def strict_json(value: Any) -> Any:
+    """``value`` with NaN and infinities (an unknown rate or ETA) as null: strict JSON."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: strict_json(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [strict_json(v) for v in value]
+    return value
+
+
+def print_report(doc: dict[str, Any]) -> None:
+    """The report as a table on stdout."""
+    print(f"{'robot':6} {'mode':16} {'optimizer':10} {'seed':>10} {'evals':>11} {'best cm/s':>9} {'paper':>6}"
+          f" {'dt/4 cm/s':>9} {'ratio':>6}  types")
+    for r in doc["runs"]:
+        t = r.get("timestep")
+        paper = "" if r["paper_best_m_s"] is None else f"{100 * r['paper_best_m_s']:.0f}"
+        fine = f"{cm(t['fine_m_s']):>9} {t['fine_over_coarse']:>6.3f}" if t else f"{'':>9} {'':>6}"
+        flag = "" if not t or t["reproduces"] else " (re-simulation differs)"
+        types = "" if r["best_types"] is None else " ".join(f"{k}:{v}" for k, v in r["best_types"].items())
+        print(f"{r['robot']:6} {r['mode']:16} {r['optimizer']:10} {r['seed']:>10} "
+              f"{r['evaluations']:>5}/{r['budget']:<5} {cm(r['best_m_s']):>9} {paper:>6} {fine}  "
+              f"{types}{' done' if r['done'] else ''}{flag}")
+    for robot, p in doc["progress"].items():
+        print(f"{robot}: {p['evaluations']}/{p['budget']} evaluations, {p['evals_per_s']:.1f} eval/s "
+              f"(stored wall time), ETA {p['eta_h']:.2f} h")
+    for key, c in doc["hybrid_claim"].items():
+        verdict = "holds" if c["hybrid_not_worse"] else "FAILS"
+        print(f"fully hybrid never worse than {key}: hybrid mean of {c['hybrid_seeds']} seeds "
+              f"{cm(c['hybrid_mean_m_s'])} (same seed {cm(c['hybrid_same_seed_m_s'])}) vs {cm(c['mode_m_s'])} cm/s, "
+              f"{verdict}")
+    print(f"paper: PER oscillation 11 cm/s, quad6 hybrid 33 cm/s; walking at most "
+          f"{100 * PAPER_WALKING_MAX_M_S:.0f} cm/s (quad6)")
+
+
+def run_all(store: ExperimentStore, specs: list[RunSpec], minutes: float) -> None:
+    """Run (or resume) every planned run until done or the wall-time limit, with a progress bar
+    on stderr; SIGTERM stops between iterations."""
+    deadline = time.monotonic() + 60 * minutes
+    stop = {"requested": False}
+    signal.signal(signal.SIGTERM, lambda *_: stop.update(requested=True))
+
+    def should_stop() -> bool:
+        return stop["requested"] or time.monotonic() >= deadline
+
+    total = sum(s.particles * s.iterations for s in specs)
+    done = sum(store.count(i) for s in specs if (i := store.find_run(s.to_json())) is not None)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=None, transient=False) as bar:
+        task = bar.add_task("paper budget", total=total, completed=done)
+        for spec in specs:
+            if should_stop():
+                break
+            with Experiment.open(store, spec) as exp:
+                if exp.done:
+                    continue
+                label = f"{spec.robot} {spec.mode} {spec.optimizer} {spec.seed}"
+                start = exp.optimizer.evaluations
+
+                def advance(rep: Any, label: str = label, base: int = done - start) -> None:
+                    bar.update(task, completed=base + rep.evaluations,
+                               description=f"{label}: best {100 * rep.best_fitness:.2f} cm/s, "
+                                           f"{rep.evals_per_s:.1f} eval/s")
+
+                exp.run(on_iteration=advance, should_stop=should_stop)
+                done += exp.optimizer.evaluations - start
 
 
 def main() -> None:
@@ -75,27 +227,30 @@ def main() -> None:
                         help="experiment database (default $ROOMBOTS_CACHE_DIR or ~/.cache/roombots)")
     parser.add_argument("--minutes", type=float, default=math.inf, help="stop after this wall time")
     parser.add_argument("--report", action="store_true", help="only report what is stored")
+    parser.add_argument("--fine", action="store_true",
+                        help="re-simulate each best gait at its timestep and a quarter of it")
+    parser.add_argument("--json", action="store_true", help="the report as one JSON document on stdout")
     parser.add_argument("--particles", type=int, default=50)
     parser.add_argument("--iterations", type=int, default=100)
     parser.add_argument("--duration", type=float, default=12.0, help="simulated s per gait")
     parser.add_argument("--seed", type=int, default=0, help="root seed")
     args = parser.parse_args()
     specs = plan(args.particles, args.iterations, args.duration, args.seed)
-    deadline = time.monotonic() + 60 * args.minutes
     with ExperimentStore.open(args.db) as store:
-        try:
-            for spec in [] if args.report else specs:
-                if time.monotonic() >= deadline:
-                    break
-                with Experiment.open(store, spec) as exp:
-                    if exp.done:
-                        continue
-                    print(f"{spec.robot} {spec.mode} {spec.optimizer} seed {spec.seed}: "
-                          f"from iteration {exp.optimizer.iteration}", flush=True)
-                    exp.run(should_stop=lambda: time.monotonic() >= deadline)
-        except KeyboardInterrupt:
-            print("interrupted; resume with the same command")
-        report(store, specs)
+        if not args.report:
+            try:
+                run_all(store, specs, args.minutes)
+            except KeyboardInterrupt:
+                print("interrupted; resume with the same command", file=sys.stderr)
+        rows = collect(store, specs, fine=args.fine)
+    doc = {"db": str(args.db), "runs": rows, "progress": progress_by_robot(rows),
+           "hybrid_claim": hybrid_claim(rows),
+           "paper": {"best_of_runs_m_s": {f"{r} {m}": v for (r, m), v in PAPER_BEST_M_S.items()},
+                     "walking_max_m_s": PAPER_WALKING_MAX_M_S}}
+    if args.json:
+        print(json.dumps(strict_json(doc), allow_nan=False))
+    else:
+        print_report(doc)
 
 
 if __name__ == "__main__":

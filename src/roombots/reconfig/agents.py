@@ -1,10 +1,13 @@
 """One controller per metamodule: it knows its own state, the recipe and what it was told.
 
-Cycle (paper, Section IV-A c-e): before each transition the controller broadcasts a status
-message; it keeps what it heard for one step (messages older than the start of its last
-transition are dropped) and only from metamodules within 8 cells. Seed messages are kept for the
-whole run. Its decision, in order:
+Cycle (paper, Section IV-A c-e): at each decision, so before each transition, the controller
+broadcasts a status message (with the state its transition will take it to, when it moves);
+it keeps what it heard for one step (messages older than the start of its last
+transition, or than 15 s, are dropped) and only from metamodules within 8 cells. Seed messages
+are kept for the whole run. Its decision, in order:
 
+0. make way: an unclaimed metamodule whose neighbour's last status names it among the
+   metamodules that leave that neighbour nothing free steps away from it (``away_from``);
 1. target: the seed it has claimed, else the first seed (in recipe order) not known as taken.
    Seeds activate one after another as the previous ones are filled: while its target is not
    active yet, a metamodule waits 5 to 7 cells from it (staging: closer, it backs off). For
@@ -19,13 +22,17 @@ whole run. Its decision, in order:
    4 cells; the lock is released by the blocker's next status message (it then steps once
    before the rule applies again), so two metamodules never wait for each other forever;
 4. walk: otherwise it reaches for the connector in the direction of the force vector V_f
-   (eq. 1; the seed's position is its foot cell, or for the active seed the nearest foot cell
-   of its approach states): candidate steps sorted by the foot's displacement projected on V_f (a small
-   penalty for each time the new foot cell is among its last 12; floor steps into states from which no step is
-   possible, ``roombots.reconfig.mobility``, are left out, and so are steps into states with
-   no free step out given what it knows); the first step whose cloud is free is taken;
-5. wait when nothing is free; after 3 such waits any free step is taken (the filters of 4 are
-   dropped), which gets it out of pockets.
+   (eq. 1; the seed's position is its foot cell, or for the active seed the nearest foot
+   cell of its approach states): candidate steps sorted by the foot's displacement projected
+   on V_f (``step_order``); floor steps into states from which no step is possible
+   (``roombots.reconfig.mobility``) are left out; the first step whose cloud is free is taken,
+   unless it leads into a state with no free step out given what it knows, or leaves a
+   neighbour near its end that has a free step now with none (``locks_in``);
+5. wait when nothing is free, naming in its next status the neighbours without which it would
+   have a free step (``blocking``: they make way, 0); after 3 such waits any free step is taken
+   (the filters of 4 are dropped, every candidate is tried, waypoint exits count), which gets it
+   out of pockets, but never one of the lock steps of 4: two metamodules side by side whose
+   every step sweeps through the other would wait for each other forever.
 
 Waypoint transitions (``roombots.reconfig.waypoints``): 2 to 4 run first with direct paths only
 (each changed joint turns once; the approach layers and mobility tables of direct steps), which
@@ -46,73 +53,25 @@ from typing import Literal
 import numpy as np
 
 from roombots.lattice.cells import Cell
+from roombots.reconfig.agent_options import AgentOptions, Decision
 from roombots.reconfig.approach import approach_layers, plan_fill
-from roombots.reconfig.cloud_cache import HalfCell, apply_halfcells
-from roombots.reconfig.forcefield import MESSAGE_RANGE_CELLS, Strategy, force_vector, greedy_pause
-from roombots.reconfig.messages import SeedMessage, StatusMessage
-from roombots.reconfig.mobility import step_offsets, viable_states
+from roombots.reconfig.beliefs import own_knowledge, public_knowledge
+from roombots.reconfig.forcefield import MESSAGE_RANGE_CELLS, Strategy, away_from, force_vector, greedy_pause
+from roombots.reconfig.messages import Pose, SeedMessage, StatusMessage
 from roombots.reconfig.motion import Move
-from roombots.reconfig.planner import (
-    PREFERENCE,
-    Candidate,
-    Knowledge,
-    State,
-    Tables,
-    after,
-    candidates,
-    compose,
-    has_exit,
-    realize,
-    seed_goals,
-)
-from roombots.reconfig.ports import FLOOR_NORMAL, frame_of, rotation_of_frame
-from roombots.reconfig.reach import CONFIG_INDEX, CONFIGURATIONS
+from roombots.reconfig.planner import PREFERENCE, Candidate, Knowledge, State, Tables, after, has_exit, realize
+from roombots.reconfig.ports import frame_of, rotation_of_frame
+from roombots.reconfig.reach import CONFIGURATIONS
 from roombots.reconfig.recipe import Seed
-from roombots.reconfig.world import World, socket_sites
+from roombots.reconfig.step_order import ranked_steps
+from roombots.reconfig.world import World
 from roombots.robot.metamodule import MetamoduleType, cells
 
+__all__ = ["AgentOptions", "Controller", "Decision"]
 
-@dataclass(frozen=True, kw_only=True)
-class AgentOptions:
-    """Behaviour parameters of a controller."""
-
-    strategy: Strategy
-    plan_depth: int = 3
-    """Approach layers used (steps before the arrival on the seed's site)."""
-    pause_s: float = 1.0
-    """Greedy pause: time before checking again, s (own clock)."""
-    wait_s: float = 2.0
-    """Time before trying again when no move is free, s (own clock)."""
-    lookahead: float = 1.0
-    """Weight of the next floor step's projection on V_f in a step's score."""
-    revisit_penalty: float = 0.75
-    """Score penalty (cells) per time a step's new foot cell is among its last foot cells."""
-    memory: int = 12
-    """Number of its last foot cells it remembers (against walking in circles)."""
-    max_candidates: int = 60
-    """Candidate steps tried per decision (best first)."""
-    staging_cells: tuple[float, float] = (5.0, 7.0)
-    """A metamodule whose target is not active yet backs off when closer to it than the first
-    distance and waits when within the second, cells."""
-    patience: int = 3
-    """Waits of a claimed metamodule whose plan only neighbours block, before it walks on."""
-    detours: bool = True
-    """Waypoint transitions allowed, after direct ones (False: direct paths only, the controller
-    as it was before waypoint transitions)."""
-
-
-@dataclass(frozen=True, kw_only=True)
-class Decision:
-    """What a controller does next."""
-
-    action: Literal["move", "wait", "pause", "settle", "idle"]
-    move: Move | None = None
-    wait_s: float = 0.0
-    claim: int | None = None
-    """Seed claimed by this decision (broadcast "taken")."""
-    target: int | None = None
-    field: tuple[float, float, float] | None = None
-    """V_f at the decision (eq. 1)."""
+LOCK_RANGE_CELLS = 5.0
+"""Neighbours whose foot is within this distance of a step's end are checked for lock-in, cells
+(two metamodules 4 cells long can touch only closer)."""
 
 
 @dataclass
@@ -136,8 +95,12 @@ class Controller:
     structure: dict[int, StatusMessage] = field(default_factory=dict)
     """Final state of each filled seed's metamodule (from the "filled" broadcasts)."""
     window_start_s: float = 0.0
+    """Start of its last transition: status messages heard before it are dropped."""
+    now_s: float = 0.0
+    """Time of its current (or last) decision."""
     recent: list[Cell] = field(default_factory=list)
     paused_by: dict[int, float] = field(default_factory=dict)
+    """Greedy pause: the blockers and the time of their message that started the pause."""
     blocked_waits: int = 0
     bumped_into: dict[int, list[float]] = field(default_factory=dict)
     """Metamodules its last transition hit: [time of the last news, messages still awaited]."""
@@ -145,18 +108,28 @@ class Controller:
     """Consecutive decisions that found no free step."""
     plan: list[Move] = field(default_factory=list)
     """The rest of its current fill plan (re-checked before each move)."""
-    """Greedy pause: the blockers and the time of their message that started the pause."""
+    blockers: tuple[int, ...] = ()
+    """Neighbours that leave it nothing free (set when it waits for that; in its status)."""
 
     # -- messages -------------------------------------------------------------------------
     def cells(self) -> tuple[Cell, Cell, Cell, Cell]:
         """The four cells it occupies (from its own state)."""
         return cells(self.kind, self.state.config, self.state.foot)
 
-    def status(self, time_s: float) -> StatusMessage:
-        """The status message broadcast before a transition."""
-        return StatusMessage(sender=self.ident, time_s=time_s, foot=self.state.site,
-                             rotation=rotation_of_frame(self.state.foot), kind=self.kind,
-                             config=self.state.config, cells=self.cells())
+    def status(self, time_s: float, move: Move | None = None, *, state: State | None = None) -> StatusMessage:
+        """The status message broadcast at a decision; ``move``: the transition it is about to
+        start (announced as the message's destination); ``state``: another state than its own
+        (what it would say standing there)."""
+        destination = None
+        if move is not None:
+            end = after(self.kind, self.tables, move)
+            destination = Pose(foot=end.site, rotation=rotation_of_frame(end.foot), config=end.config,
+                               cells=cells(self.kind, end.config, end.foot))
+        at = state or self.state
+        return StatusMessage(sender=self.ident, time_s=time_s, foot=at.site,
+                             rotation=rotation_of_frame(at.foot), kind=self.kind,
+                             config=at.config, cells=cells(self.kind, at.config, at.foot),
+                             destination=destination, blocking=self.blockers)
 
     def receive(self, message: StatusMessage | SeedMessage, time_s: float) -> None:
         """Store a message (status: latest per sender; seeds: for the whole run)."""
@@ -174,11 +147,12 @@ class Controller:
             self.heard[message.sender] = (message, time_s)
 
     def neighbours(self) -> dict[int, StatusMessage]:
-        """Status messages still valid: heard during its last step, sender within range."""
+        """Status messages still valid: heard during its last step and at most
+        ``message_ttl_s`` before its current decision, sender within range."""
         foot = np.asarray(self.state.site.cell, float)
         out = {}
         for ident, (msg, received) in sorted(self.heard.items()):
-            if received < self.window_start_s:
+            if received < self.window_start_s or self.now_s - received > self.options.message_ttl_s:
                 continue
             if float(np.linalg.norm(np.asarray(msg.foot.cell, float) - foot)) <= MESSAGE_RANGE_CELLS:
                 out[ident] = msg
@@ -186,25 +160,11 @@ class Controller:
 
     # -- knowledge ------------------------------------------------------------------------
     def knowledge(self, target: int | None) -> Knowledge:
-        """What it knows: obstacles, standing metamodules (hemispheres), sockets."""
-        structure = {c for i in self.filled for c in self.seeds[i].cells}
-        occupied: set[Cell] = set()
-        for i, who in self.taken.items():
-            if i not in self.filled and who != self.ident:
-                occupied.update(self.seeds[i].cells)
+        """What it knows: obstacles, standing metamodules (hemispheres), sockets
+        (``beliefs.own_knowledge``)."""
         standing = list(self.structure.values()) + list(self.neighbours().values())
-        bodies: set[HalfCell] = set()
-        body_cells = set(structure)
-        for msg in standing:
-            frame = frame_of(msg.foot, msg.rotation)
-            bodies.update(apply_halfcells(frame, self.tables.clouds.halfcells(msg.kind, msg.config)))
-            body_cells.update(msg.cells)
-        no_stand = {c for s in self.seeds if s.index not in self.filled and s.index != target
-                    for c in s.cells}
-        return Knowledge(world=self.world, occupied=frozenset(occupied - body_cells),
-                         bodies=frozenset(bodies), body_cells=frozenset(body_cells),
-                         no_stand=frozenset(no_stand - occupied - body_cells),
-                         sockets=frozenset(socket_sites(structure, self.world)))
+        return own_knowledge(ident=self.ident, seeds=self.seeds, world=self.world, tables=self.tables,
+                             target=target, filled=self.filled, taken=self.taken, standing=standing)
 
     def follower(self, seed: Seed, neighbours: dict[int, StatusMessage]) -> bool:
         """True when a neighbour it heard of is nearer the seed's position than it is (ties: the
@@ -256,41 +216,10 @@ class Controller:
 
     def ordered(self, knowledge: Knowledge, v: np.ndarray, walking: bool = False,
                 careful: bool = True, detours: bool = False) -> list[Candidate]:
-        """Candidate steps, best first (see the module doc).
-
-        Score: the foot's displacement projected on V_f, plus the best projection of the next
-        floor step from the state it leads to (look-ahead with ``mobility.step_offsets``), minus
-        a penalty for revisits. Floor steps into states that cannot step on (``mobility``) are
-        left out; ``walking`` keeps only steps onto upward-facing ports (the floor and the top
-        of the structure) when there are any. The mobility tables count direct floor steps only
-        unless ``detours`` (the pass that allows waypoint paths).
-        """
-        foot = np.asarray(self.state.site.cell, float)
-        n = float(np.linalg.norm(v))
-        direction = v / n if n > 0 else np.zeros(3)
-        viable = viable_states(self.kind, self.tables.clouds, detours)
-        offsets = step_offsets(self.kind, self.tables.clouds, detours)
-        reach = self.tables.reach(self.kind)
-        on_floor = self.state.site.normal == FLOOR_NORMAL
-
-        def dead_end(c: Candidate) -> bool:
-            level = on_floor and c.site.normal == FLOOR_NORMAL and c.site.cell[2] == foot[2]
-            return level and CONFIG_INDEX[CONFIGURATIONS[c.index].reversed()] not in viable
-
-        def score(c: Candidate) -> tuple[float, int]:
-            s = float((np.asarray(c.site.cell, float) - foot) @ direction)
-            nxt = CONFIG_INDEX[CONFIGURATIONS[c.index].reversed()]
-            if c.site.normal == FLOOR_NORMAL and nxt in offsets and len(offsets[nxt]):
-                rotation = np.asarray(compose(self.state.foot, reach.entries[c.index].head).rotation, float)
-                s += self.options.lookahead * float(np.max(offsets[nxt] @ rotation.T @ direction))
-            s -= self.options.revisit_penalty * self.recent.count(c.site.cell)
-            return (-round(s, 9), c.index)
-
-        found = [c for c in candidates(self.kind, self.tables, self.state, knowledge)
-                 if not (careful and dead_end(c))]
-        if walking:
-            found = [c for c in found if c.site.normal == FLOOR_NORMAL] or found
-        return sorted(found, key=score)
+        """Candidate steps, best first for V_f ``v`` (``step_order.ranked_steps``)."""
+        return ranked_steps(kind=self.kind, tables=self.tables, state=self.state, knowledge=knowledge,
+                            field=v, recent=self.recent, options=self.options, walking=walking,
+                            careful=careful, detours=detours)
 
     def decide(self, time_s: float) -> Decision:
         """Choose the next action from its own state and knowledge only.
@@ -299,6 +228,7 @@ class Controller:
         transitions); only when that finds nothing free, it runs again from the same state with
         waypoint paths allowed (``AgentOptions.detours``), direct moves still first at each
         stage."""
+        self.now_s = time_s
         if self.settled:
             return Decision(action="idle")
         target = self.target()
@@ -311,29 +241,77 @@ class Controller:
         knowledge = self.knowledge(target)
         v = self.field(seed, neighbours)
         vt = (float(v[0]), float(v[1]), float(v[2]))
-        where = self.staging_point(seed, neighbours)
-        if where is not None:
-            gap = float(np.linalg.norm(np.subtract(self.state.site.cell, where)))
-            if gap < self.options.staging_cells[0]:
-                v = -v  # too close to a seed that is not active yet: back off
-            elif gap <= self.options.staging_cells[1]:
-                return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
-        fill = where is None and (knowledge.site_available(seed.foot) or self.state.site == seed.foot)
+        self.blockers = ()
+        asked = self.asked_to_make_way(neighbours)
+        if asked:  # it blocks metamodules that have nothing free: step away from them
+            v = away_from(self.state.site.cell, [neighbours[i].foot.cell for i in asked])
+            fill = False
+        else:
+            where = self.staging_point(seed, neighbours)
+            if where is not None:
+                gap = float(np.linalg.norm(np.subtract(self.state.site.cell, where)))
+                if gap < self.options.staging_cells[0]:
+                    v = -v  # too close to a seed that is not active yet: back off
+                elif gap <= self.options.staging_cells[1]:
+                    return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+            fill = where is None and (knowledge.site_available(seed.foot) or self.state.site == seed.foot)
         saved = (self.plan, self.blocked_waits, self.paused_by, self.stuck)
-        decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=False)
+        decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=False, may_pause=not asked)
         if decision is None and self.options.detours:
             self.plan, self.blocked_waits, self.paused_by, self.stuck = saved
-            decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True)
+            decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True, may_pause=not asked)
         if decision is None:
             self.stuck += 1
+            self.blockers = self.blocking(target, neighbours)
             decision = Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
         return decision
 
+    def locks_in(self, move: Move, neighbours: dict[int, StatusMessage]) -> bool:
+        """True when, after ``move``, a neighbour near its end that has a free step now (as far
+        as it knows) would have none: side by side, every step of one may sweep the other."""
+        end = self.status(self.now_s, None, state=after(self.kind, self.tables, move))
+        here = self.status(self.now_s)
+        for ident, msg in neighbours.items():
+            if float(np.linalg.norm(np.subtract(msg.foot.cell, end.foot.cell))) > LOCK_RANGE_CELLS:
+                continue
+            others = [m for i, m in neighbours.items() if i != ident] + list(self.structure.values())
+            if not self.neighbour_free(msg, [*others, end]) and self.neighbour_free(msg, [*others, here]):
+                return True
+        return False
+
+    def neighbour_free(self, msg: StatusMessage, standing: list[StatusMessage]) -> bool:
+        """Whether the neighbour of status ``msg`` has a free step among ``standing`` bodies."""
+        k = own_knowledge(ident=msg.sender, seeds=self.seeds, world=self.world, tables=self.tables,
+                          target=None, filled=self.filled, taken=self.taken, standing=standing)
+        theirs = State(foot=frame_of(msg.foot, msg.rotation), config=msg.config)
+        return has_exit(self.kind, self.tables, theirs, k, detours=True)
+
+    def asked_to_make_way(self, neighbours: dict[int, StatusMessage]) -> list[int]:
+        """Neighbours whose last status says that it blocks them (an unclaimed metamodule only:
+        a claimant keeps its way into the seed)."""
+        if self.claimed is not None:
+            return []
+        return [i for i, m in neighbours.items() if self.ident in m.blocking]
+
+    def blocking(self, target: int, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
+        """The neighbours without which it would have a free step (announced in its status, so
+        that they make way)."""
+        out = []
+        for ident in neighbours:
+            saved = self.heard
+            self.heard = {i: h for i, h in saved.items() if i != ident}
+            try:
+                if has_exit(self.kind, self.tables, self.state, self.knowledge(target), detours=True):
+                    out.append(ident)
+            finally:
+                self.heard = saved
+        return tuple(out)
+
     def _act(self, seed: Seed, neighbours: dict[int, StatusMessage], knowledge: Knowledge,
              v: np.ndarray, vt: tuple[float, float, float], fill: bool,
-             detours: bool) -> Decision | None:
-        """Fill, greedy pause or walk (module doc, 2 to 5) with direct paths only, or with
-        waypoint paths too (``detours``); None when nothing is free."""
+             detours: bool, may_pause: bool = True) -> Decision | None:
+        """Fill, greedy pause (``may_pause``) or walk (module doc, 2 to 5) with direct paths
+        only, or with waypoint paths too (``detours``); None when nothing is free."""
         target = seed.index
         claim = None if self.claimed is not None else target
         if fill:
@@ -349,19 +327,23 @@ class Controller:
                     self.blocked_waits += 1
                     return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
             self.blocked_waits = 0
-        if self.options.strategy is Strategy.GREEDY and self.claimed is None and self.pause(neighbours):
+        if (may_pause and self.options.strategy is Strategy.GREEDY and self.claimed is None
+                and self.pause(neighbours)):
             return Decision(action="pause", wait_s=self.options.pause_s, target=target, field=vt)
         careful = self.stuck < self.options.patience  # stuck for long: any free step will do
         steps = self.ordered(knowledge, v, walking=careful, careful=careful, detours=detours)
+        limit = self.options.max_candidates if careful else len(steps)  # stuck: try every step
         for waypoints in PREFERENCE[: 2 if detours else 1]:  # direct steps first
-            for cand in steps[: self.options.max_candidates]:
+            for cand in steps[:limit]:
                 move = realize(self.kind, self.tables, self.state, CONFIGURATIONS[cand.index],
                                cand.site, knowledge, waypoints)
                 if move is None:
                     continue
-                if careful and not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
-                                            knowledge, detours=detours):
+                if not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
+                                knowledge, detours=detours or not careful):
                     continue  # a step into a pocket it could not leave
+                if self.locks_in(move, neighbours):
+                    continue  # a step that leaves a neighbour nothing free
                 self.stuck = 0
                 return Decision(action="move", move=move, target=target, field=vt)
         return None
@@ -398,22 +380,9 @@ class Controller:
         return True
 
     def static_knowledge(self, target: int) -> Knowledge:
-        """Public data only: the world, the filled seeds and the seeds' cells (no neighbours, no
-        claims). A filled seed counts as the union of the hemispheres of every configuration
-        that fills it, so the result is the same for every controller and every run (a sound,
-        conservative stand-in for the exact structure: the approach layers built on it)."""
-        structure = {c for i in self.filled for c in self.seeds[i].cells}
-        bodies: set[HalfCell] = set()
-        for i in sorted(self.filled):
-            for frame, configs in seed_goals(self.kind, self.seeds[i]).items():
-                for index in configs:
-                    bodies.update(apply_halfcells(
-                        frame, self.tables.clouds.halfcells(self.kind, CONFIGURATIONS[index])))
-        no_stand = {c for s in self.seeds if s.index not in self.filled and s.index != target
-                    for c in s.cells}
-        return Knowledge(world=self.world, bodies=frozenset(bodies), body_cells=frozenset(structure),
-                         no_stand=frozenset(no_stand - structure),
-                         sockets=frozenset(socket_sites(structure, self.world)))
+        """The public knowledge every controller shares (``beliefs.public_knowledge``)."""
+        return public_knowledge(kind=self.kind, seeds=self.seeds, world=self.world, tables=self.tables,
+                                target=target, filled=self.filled)
 
     def fill_plan(self, seed: Seed, knowledge: Knowledge, v: np.ndarray,
                   detours: bool = False) -> list[Move] | None:

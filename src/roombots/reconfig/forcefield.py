@@ -86,3 +86,13 @@ def greedy_pause(own_id: int, foot: Iterable[float],
         other < own_id and float(np.linalg.norm(f - np.asarray(pos, float))) <= PAUSE_RANGE_CELLS
         for other, pos in neighbours.items()
     )
+
+
+def away_from(foot: Iterable[float], blocked: Iterable[Iterable[float]]) -> np.ndarray:
+    """Our make-way field (not in the paper): sum_j unit(D_foot - D_blocked_j), pointing away
+    from the feet of the metamodules it blocks."""
+    f = np.asarray(list(foot), float)
+    v = np.zeros(3)
+    for b in blocked:
+        v = v + unit(f - np.asarray(list(b), float))
+    return v

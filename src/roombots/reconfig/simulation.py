@@ -127,8 +127,8 @@ class Simulation:
         self.trace.write(time_s, sender, f"seed_{status}", seed=seed)
         self.tracker.progress(time_s)
 
-    def _broadcast_status(self, time_s: float, body: _Body) -> None:
-        msg = body.controller.status(time_s)
+    def _broadcast_status(self, time_s: float, body: _Body, move: Move | None) -> None:
+        msg = body.controller.status(time_s, move)
         foot = np.asarray(msg.foot.cell, float)
         for other in self.bodies:
             oc = other.controller
@@ -151,8 +151,8 @@ class Simulation:
         c = body.controller
         if c.settled:
             return
-        self._broadcast_status(time_s, body)
         decision = c.decide(time_s)
+        self._broadcast_status(time_s, body, decision.move if decision.action == "move" else None)
         if decision.claim is not None and c.claimed is None:
             c.claimed = decision.claim
             self._broadcast_seed(time_s, c.ident, decision.claim, "taken")
