@@ -19,6 +19,7 @@ import numpy as np
 from roombots.reconfig.agent_options import AgentOptions
 from roombots.reconfig.agents import Controller
 from roombots.reconfig.forcefield import Strategy
+from roombots.reconfig.locks import asked_to_make_way
 from roombots.reconfig.messages import StatusMessage
 from roombots.reconfig.planner import State, after, has_exit
 from roombots.reconfig.ports import Site, frame_of, rotation_of_frame
@@ -87,9 +88,9 @@ def test_a_blocked_metamodule_names_its_blocker_and_the_blocker_makes_way(tables
     quiet = dataclasses.replace(told, blocking=())
     b.heard = {5: (quiet, t)}
     b.now_s = t
-    assert b.asked_to_make_way(b.neighbours()) == []
+    assert asked_to_make_way(b, b.neighbours()) == []
     b.heard = {5: (told, t)}
-    assert b.asked_to_make_way(b.neighbours()) == [5]
+    assert asked_to_make_way(b, b.neighbours()) == [5]
     made_way = b.decide(t)
     assert made_way.action == "move" and made_way.move is not None
     end = after(KIND, tables, made_way.move)
@@ -109,4 +110,4 @@ def test_a_claimant_does_not_make_way(tables) -> None:
     a.decide(t)
     b.heard = {5: (a.status(t), t)}
     b.now_s = t
-    assert b.asked_to_make_way(b.neighbours()) == []
+    assert asked_to_make_way(b, b.neighbours()) == []

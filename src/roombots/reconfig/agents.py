@@ -27,7 +27,7 @@ are kept for the whole run. Its decision, in order:
    on V_f (``step_order``); floor steps into states from which no step is possible
    (``roombots.reconfig.mobility``) are left out; the first step whose cloud is free is taken,
    unless it leads into a state with no free step out given what it knows, or leaves a
-   neighbour near its end that has a free step now with none (``locks_in``);
+   neighbour near its end that has a free step now with none (``locks.locks_in``);
 5. wait when nothing is free, naming in its next status the neighbours without which it would
    have a free step (``blocking``: they make way, 0); after 3 such waits any free step is taken
    (the filters of 4 are dropped, every candidate is tried, waypoint exits count), which gets it
@@ -57,10 +57,11 @@ from roombots.reconfig.agent_options import AgentOptions, Decision
 from roombots.reconfig.approach import approach_layers, plan_fill
 from roombots.reconfig.beliefs import own_knowledge, public_knowledge
 from roombots.reconfig.forcefield import MESSAGE_RANGE_CELLS, Strategy, away_from, force_vector, greedy_pause
+from roombots.reconfig.locks import asked_to_make_way, blockers, locks_in
 from roombots.reconfig.messages import Pose, SeedMessage, StatusMessage
 from roombots.reconfig.motion import Move
 from roombots.reconfig.planner import PREFERENCE, Candidate, Knowledge, State, Tables, after, has_exit, realize
-from roombots.reconfig.ports import frame_of, rotation_of_frame
+from roombots.reconfig.ports import rotation_of_frame
 from roombots.reconfig.reach import CONFIGURATIONS
 from roombots.reconfig.recipe import Seed
 from roombots.reconfig.step_order import ranked_steps
@@ -68,10 +69,6 @@ from roombots.reconfig.world import World
 from roombots.robot.metamodule import MetamoduleType, cells
 
 __all__ = ["AgentOptions", "Controller", "Decision"]
-
-LOCK_RANGE_CELLS = 5.0
-"""Neighbours whose foot is within this distance of a step's end are checked for lock-in, cells
-(two metamodules 4 cells long can touch only closer)."""
 
 
 @dataclass
@@ -242,7 +239,7 @@ class Controller:
         v = self.field(seed, neighbours)
         vt = (float(v[0]), float(v[1]), float(v[2]))
         self.blockers = ()
-        asked = self.asked_to_make_way(neighbours)
+        asked = asked_to_make_way(self, neighbours)
         if asked:  # it blocks metamodules that have nothing free: step away from them
             v = away_from(self.state.site.cell, [neighbours[i].foot.cell for i in asked])
             fill = False
@@ -262,50 +259,9 @@ class Controller:
             decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True, may_pause=not asked)
         if decision is None:
             self.stuck += 1
-            self.blockers = self.blocking(target, neighbours)
+            self.blockers = blockers(self, target, neighbours)
             decision = Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
         return decision
-
-    def locks_in(self, move: Move, neighbours: dict[int, StatusMessage]) -> bool:
-        """True when, after ``move``, a neighbour near its end that has a free step now (as far
-        as it knows) would have none: side by side, every step of one may sweep the other."""
-        end = self.status(self.now_s, None, state=after(self.kind, self.tables, move))
-        here = self.status(self.now_s)
-        for ident, msg in neighbours.items():
-            if float(np.linalg.norm(np.subtract(msg.foot.cell, end.foot.cell))) > LOCK_RANGE_CELLS:
-                continue
-            others = [m for i, m in neighbours.items() if i != ident] + list(self.structure.values())
-            if not self.neighbour_free(msg, [*others, end]) and self.neighbour_free(msg, [*others, here]):
-                return True
-        return False
-
-    def neighbour_free(self, msg: StatusMessage, standing: list[StatusMessage]) -> bool:
-        """Whether the neighbour of status ``msg`` has a free step among ``standing`` bodies."""
-        k = own_knowledge(ident=msg.sender, seeds=self.seeds, world=self.world, tables=self.tables,
-                          target=None, filled=self.filled, taken=self.taken, standing=standing)
-        theirs = State(foot=frame_of(msg.foot, msg.rotation), config=msg.config)
-        return has_exit(self.kind, self.tables, theirs, k, detours=True)
-
-    def asked_to_make_way(self, neighbours: dict[int, StatusMessage]) -> list[int]:
-        """Neighbours whose last status says that it blocks them (an unclaimed metamodule only:
-        a claimant keeps its way into the seed)."""
-        if self.claimed is not None:
-            return []
-        return [i for i, m in neighbours.items() if self.ident in m.blocking]
-
-    def blocking(self, target: int, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
-        """The neighbours without which it would have a free step (announced in its status, so
-        that they make way)."""
-        out = []
-        for ident in neighbours:
-            saved = self.heard
-            self.heard = {i: h for i, h in saved.items() if i != ident}
-            try:
-                if has_exit(self.kind, self.tables, self.state, self.knowledge(target), detours=True):
-                    out.append(ident)
-            finally:
-                self.heard = saved
-        return tuple(out)
 
     def _act(self, seed: Seed, neighbours: dict[int, StatusMessage], knowledge: Knowledge,
              v: np.ndarray, vt: tuple[float, float, float], fill: bool,
@@ -342,7 +298,7 @@ class Controller:
                 if not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
                                 knowledge, detours=detours or not careful):
                     continue  # a step into a pocket it could not leave
-                if self.locks_in(move, neighbours):
+                if locks_in(self, move, neighbours):
                     continue  # a step that leaves a neighbour nothing free
                 self.stuck = 0
                 return Decision(action="move", move=move, target=target, field=vt)
