@@ -188,6 +188,27 @@ def print_report(doc: dict[str, Any]) -> None:
           f"{100 * PAPER_WALKING_MAX_M_S:.0f} cm/s (quad6)")
 
 
+def print_markdown(doc: dict[str, Any]) -> None:
+    """The report as the Markdown table of docs/optimize.md."""
+    print("| robot | mode | optimizer | seed | evaluations | best speed (cm/s) | joint types of the best | "
+          "speed at dt/4 (cm/s) | dt/4 over dt | paper (best of runs) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in doc["runs"]:
+        t = r.get("timestep")
+        types = "" if r["best_types"] is None else ", ".join(f"{v} {k}" for k, v in r["best_types"].items())
+        evals = f"{r['evaluations']}" + ("" if r["done"] else f" of {r['budget']}")
+        paper = "" if r["paper_best_m_s"] is None else f"{100 * r['paper_best_m_s']:.0f} cm/s"
+        fine = "" if not t else cm(t["fine_m_s"])
+        ratio = "" if not t else f"{t['fine_over_coarse']:.3f}"
+        print(f"| {r['robot']} | {r['mode']} | {r['optimizer']} | {r['seed']} | {evals} | {cm(r['best_m_s'])} | "
+              f"{types} | {fine} | {ratio} | {paper} |")
+    print()
+    for key, c in doc["hybrid_claim"].items():
+        verdict = "holds" if c["hybrid_not_worse"] else "does not hold"
+        print(f"- fully hybrid vs {key}: mean of {c['hybrid_seeds']} hybrid seeds {cm(c['hybrid_mean_m_s'])} cm/s "
+              f"(same seed {cm(c['hybrid_same_seed_m_s'])}) vs {cm(c['mode_m_s'])} cm/s: {verdict}")
+
+
 def run_all(store: ExperimentStore, specs: list[RunSpec], minutes: float) -> None:
     """Run (or resume) every planned run until done or the wall-time limit, with a progress bar
     on stderr; SIGTERM stops between iterations."""
@@ -230,6 +251,7 @@ def main() -> None:
     parser.add_argument("--fine", action="store_true",
                         help="re-simulate each best gait at its timestep and a quarter of it")
     parser.add_argument("--json", action="store_true", help="the report as one JSON document on stdout")
+    parser.add_argument("--markdown", action="store_true", help="the report as the Markdown table of the docs")
     parser.add_argument("--particles", type=int, default=50)
     parser.add_argument("--iterations", type=int, default=100)
     parser.add_argument("--duration", type=float, default=12.0, help="simulated s per gait")
@@ -249,6 +271,8 @@ def main() -> None:
                      "walking_max_m_s": PAPER_WALKING_MAX_M_S}}
     if args.json:
         print(json.dumps(strict_json(doc), allow_nan=False))
+    elif args.markdown:
+        print_markdown(doc)
     else:
         print_report(doc)
 
