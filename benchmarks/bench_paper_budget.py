@@ -1,7 +1,7 @@
 """The paper's budget (50 particles x 100 iterations, 12 s gaits) on PER and quad6.
 
-Runs per robot: hybrid PSO in the fully hybrid mode with 3 seeds; with 1 seed each, CatCMAwM
-and random search (fully hybrid) and hybrid PSO in the other three modes. Seeds are those of
+Runs per robot, in this order: hybrid PSO in the fully hybrid mode with 3 seeds; with 1 seed
+each, hybrid PSO in the other three modes, then CatCMAwM and random search (fully hybrid). Seeds are those of
 ``roombots reproduce fig10`` (run r: ``run_seed(root, r)``), so the hybrid runs are Fig. 10's
 first runs. Everything is stored in one experiment database and resumed across sessions; stop
 any time (SIGTERM or Ctrl-C in a terminal, --minutes: a run loses at most its current
@@ -60,8 +60,8 @@ def plan(particles: int, iterations: int, duration_s: float, root: int) -> list[
                            iterations=iterations, duration_s=duration_s)
 
         specs += [run("hybrid", run_seed(root, r)) for r in range(3)]
-        specs += [run("hybrid", run_seed(root, 0), o) for o in ("catcma", "random")]
         specs += [run(m, run_seed(root, 0)) for m in ("rotation", "hybrid-rotation", "oscillation")]
+        specs += [run("hybrid", run_seed(root, 0), o) for o in ("catcma", "random")]
     return specs
 
 
