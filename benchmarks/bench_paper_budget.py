@@ -19,7 +19,6 @@ whole report as one JSON document on stdout.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import math
 import os
@@ -34,14 +33,9 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from roombots.optimize.experiment import Experiment, RunSpec, best_gait_file
 from roombots.optimize.fig10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_seed
 from roombots.optimize.store import DONE, ExperimentStore
-from roombots.robot.loader import load_robot
-from roombots.sim.engine import GaitEngine
-from roombots.sim.gait import Gait
-from roombots.sim.settings import EvaluationSettings
+from roombots.sim.fidelity import timestep_check
 
 ROBOTS = ("PER", "quad6")
-FINE_FACTOR = 4
-"""The timestep check divides the timestep by this."""
 
 
 def default_db() -> Path:
@@ -65,26 +59,14 @@ def plan(particles: int, iterations: int, duration_s: float, root: int) -> list[
     return specs
 
 
-def speed_at(gait: Gait, settings: EvaluationSettings) -> tuple[float, str]:
-    """(speed m/s, status) of one gait simulated under these settings."""
-    engine = GaitEngine.build(load_robot(gait.robot), settings)
-    try:
-        r = engine.evaluate([gait])[0]
-    finally:
-        engine.close()
-    return r.fitness, r.status
-
-
-def timestep_check(store: ExperimentStore, run_id: int) -> dict[str, Any]:
+def timestep_row(store: ExperimentStore, run_id: int) -> dict[str, Any]:
     """The run's best gait re-simulated at its timestep and at a quarter of it."""
     gf, best = best_gait_file(store, run_id)
-    coarse, coarse_status = speed_at(gf.gait, gf.settings)
-    fine_settings = dataclasses.replace(gf.settings, timestep_s=gf.settings.timestep_s / FINE_FACTOR)
-    fine, fine_status = speed_at(gf.gait, fine_settings)
-    return {"stored_m_s": best.fitness, "resimulated_m_s": coarse, "reproduces": coarse == best.fitness,
-            "fine_m_s": fine, "fine_status": fine_status, "coarse_status": coarse_status,
-            "fine_over_coarse": fine / coarse if coarse > 0 else math.nan,
-            "timestep_s": gf.settings.timestep_s}
+    c = timestep_check(gf.gait, gf.settings)
+    return {"stored_m_s": best.fitness, "resimulated_m_s": c.coarse.fitness,
+            "reproduces": c.coarse.fitness == best.fitness, "fine_m_s": c.fine.fitness,
+            "fine_status": c.fine.status, "coarse_status": c.coarse.status,
+            "fine_over_coarse": c.ratio, "timestep_s": c.coarse_timestep_s}
 
 
 def type_counts(modes: dict[str, str]) -> dict[str, int]:
@@ -110,7 +92,7 @@ def collect(store: ExperimentStore, specs: list[RunSpec], *, fine: bool) -> list
             "best_types": None if best is None else type_counts(best.modes),
             "paper_best_m_s": PAPER_BEST_M_S.get((s.robot, s.mode)) if s.optimizer == "hybrid-pso" else None}
         if fine and run_id is not None and best is not None:
-            row["timestep"] = timestep_check(store, run_id)
+            row["timestep"] = timestep_row(store, run_id)
         rows.append(row)
     return rows
 

@@ -9,16 +9,14 @@ the printed ratio fine/coarse should be near 1 (the timestep must not create the
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 
 from roombots.robot.loader import load_robot
 from roombots.sim.engine import GaitEngine
+from roombots.sim.fidelity import timestep_check
 from roombots.sim.gait import Gait, load_gait
 from roombots.sim.random_gaits import random_gaits
 from roombots.sim.settings import EvaluationSettings
-
-FINE_FACTOR = 4
 
 
 def candidates(args: argparse.Namespace) -> list[tuple[str, Gait, EvaluationSettings]]:
@@ -49,18 +47,9 @@ def main() -> None:
     p.add_argument("--duration", type=float, default=12.0)
     a = p.parse_args()
     for label, gait, settings in candidates(a):
-        fine = dataclasses.replace(settings, timestep_s=settings.timestep_s / FINE_FACTOR)
-        speeds = []
-        for s in (settings, fine):
-            engine = GaitEngine.build(load_robot(gait.robot), s)
-            r = engine.evaluate([gait])[0]
-            engine.close()
-            speeds.append((r.fitness, r.status))
-        (vc, sc), (vf, sf) = speeds
-        ratio = vf / vc if vc > 0 else float("nan")
-        print(f"{label}: dt {settings.timestep_s} s {100 * vc:.2f} cm/s ({sc}), dt {fine.timestep_s} s "
-              f"{100 * vf:.2f} cm/s ({sf}), fine/coarse {ratio:.3f}")
-
+        c = timestep_check(gait, settings)
+        print(f"{label}: dt {c.coarse_timestep_s} s {100 * c.coarse.fitness:.2f} cm/s ({c.coarse.status}), "
+              f"dt {c.fine_timestep_s} s {100 * c.fine.fitness:.2f} cm/s ({c.fine.status}), fine/coarse {c.ratio:.3f}")
 
 if __name__ == "__main__":
     main()

@@ -47,6 +47,7 @@ status messages when that one has priority (lower id), one otherwise (at most 30
 
 from __future__ import annotations
 
+from collections.abc import Container
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -156,10 +157,11 @@ class Controller:
         return out
 
     # -- knowledge ------------------------------------------------------------------------
-    def knowledge(self, target: int | None) -> Knowledge:
+    def knowledge(self, target: int | None, *, leave_out: Container[int] = ()) -> Knowledge:
         """What it knows: obstacles, standing metamodules (hemispheres), sockets
-        (``beliefs.own_knowledge``)."""
-        standing = list(self.structure.values()) + list(self.neighbours().values())
+        (``beliefs.own_knowledge``); the neighbours in ``leave_out`` are ignored."""
+        heard = [m for i, m in self.neighbours().items() if i not in leave_out]
+        standing = list(self.structure.values()) + heard
         return own_knowledge(ident=self.ident, seeds=self.seeds, world=self.world, tables=self.tables,
                              target=target, filled=self.filled, taken=self.taken, standing=standing)
 
@@ -295,10 +297,10 @@ class Controller:
                                cand.site, knowledge, waypoints)
                 if move is None:
                     continue
-                if not has_exit(self.kind, self.tables, after(self.kind, self.tables, move),
-                                knowledge, detours=detours or not careful):
+                end = after(self.kind, self.tables, move)
+                if not has_exit(self.kind, self.tables, end, knowledge, detours=detours or not careful):
                     continue  # a step into a pocket it could not leave
-                if locks_in(self, move, neighbours):
+                if locks_in(self, end, neighbours):
                     continue  # a step that leaves a neighbour nothing free
                 self.stuck = 0
                 return Decision(action="move", move=move, target=target, field=vt)
@@ -358,12 +360,7 @@ class Controller:
 
     def knowledge_without_neighbours(self, target: int) -> Knowledge:
         """Its knowledge with the neighbours' cells left out (are they what blocks it?)."""
-        saved = self.heard
-        self.heard = {}
-        try:
-            return self.knowledge(target)
-        finally:
-            self.heard = saved
+        return self.knowledge(target, leave_out=self.heard.keys())
 
     # -- outcomes ------------------------------------------------------------------------
     def bumped(self, others: list[int], time_s: float) -> None:

@@ -15,8 +15,7 @@ import numpy as np
 
 from roombots.reconfig.beliefs import own_knowledge
 from roombots.reconfig.messages import StatusMessage
-from roombots.reconfig.motion import Move
-from roombots.reconfig.planner import State, after, has_exit
+from roombots.reconfig.planner import State, has_exit
 from roombots.reconfig.ports import frame_of
 
 if TYPE_CHECKING:
@@ -36,10 +35,10 @@ def neighbour_free(c: Controller, msg: StatusMessage, standing: list[StatusMessa
     return has_exit(c.kind, c.tables, theirs, k, detours=True)
 
 
-def locks_in(c: Controller, move: Move, neighbours: dict[int, StatusMessage]) -> bool:
-    """True when, after ``move``, a neighbour near its end that has a free step now would have
-    none."""
-    end = c.status(c.now_s, None, state=after(c.kind, c.tables, move))
+def locks_in(c: Controller, after_move: State, neighbours: dict[int, StatusMessage]) -> bool:
+    """True when, in the state ``after_move`` that a move leads to, a neighbour near its end that
+    has a free step now would have none."""
+    end = c.status(c.now_s, state=after_move)
     here = c.status(c.now_s)
     for ident, msg in neighbours.items():
         if float(np.linalg.norm(np.subtract(msg.foot.cell, end.foot.cell))) > LOCK_RANGE_CELLS:
@@ -52,16 +51,9 @@ def locks_in(c: Controller, move: Move, neighbours: dict[int, StatusMessage]) ->
 
 def blockers(c: Controller, target: int, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
     """The neighbours without which controller ``c`` would have a free step."""
-    out = []
-    for ident in neighbours:
-        saved = c.heard
-        c.heard = {i: h for i, h in saved.items() if i != ident}
-        try:
-            if has_exit(c.kind, c.tables, c.state, c.knowledge(target), detours=True):
-                out.append(ident)
-        finally:
-            c.heard = saved
-    return tuple(out)
+    return tuple(ident for ident in neighbours
+                 if has_exit(c.kind, c.tables, c.state, c.knowledge(target, leave_out=frozenset({ident})),
+                             detours=True))
 
 
 def asked_to_make_way(c: Controller, neighbours: dict[int, StatusMessage]) -> list[int]:
