@@ -48,7 +48,7 @@ def ranked_steps(*, kind: MetamoduleType, tables: Tables, state: State, knowledg
         if c.site.normal == FLOOR_NORMAL and nxt in offsets and len(offsets[nxt]):
             rotation = np.asarray(compose(state.foot, reach.entries[c.index].head).rotation, float)
             s += options.lookahead * float(np.max(offsets[nxt] @ rotation.T @ direction))
-        s -= options.revisit_penalty * list(recent).count(c.site.cell)
+        s -= options.revisit_penalty * recent.count(c.site.cell)
         return (-round(s, 9), c.index)
 
     found = [c for c in candidates(kind, tables, state, knowledge) if not (careful and dead_end(c))]
