@@ -8,9 +8,9 @@ from __future__ import annotations
 import json
 import sys
 
-from roombots.reconfig.bench import bench
-from roombots.reconfig.cloud_cache import CloudTable
-from roombots.reconfig.planner import Tables
+from roombots.paper.bench_reconfig import bench
+from roombots.reconfig.grid.cloud_cache import CloudTable
+from roombots.reconfig.planning.planner import Tables
 
 
 def main() -> None:

@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from roombots.cpg import jit
-from roombots.cpg.fast import fast_path_applies, integrate_fast
-from roombots.cpg.fast_plan import PULLS_PER_COLUMN, fast_plan
-from roombots.cpg.fast_terms import free_amplitude, rk4_linear_gain, rk4_stage_factors
+from roombots.cpg.fast import jit
+from roombots.cpg.fast.jit import Backend, have_numba, use_numba
+from roombots.cpg.fast.path import fast_path_applies, integrate_fast
+from roombots.cpg.fast.plan import PULLS_PER_COLUMN, fast_plan
+from roombots.cpg.fast.terms import free_amplitude, rk4_linear_gain, rk4_stage_factors
 from roombots.cpg.integrate import simulate
-from roombots.cpg.jit import Backend, have_numba, use_numba
 from roombots.cpg.network import Mode, Modulation, Network, make_network
 
 PAIRS = [(0, 1), (1, 2), (2, 3), (3, 4), (0, 4), (1, 3), (0, 2), (1, 4)]  # oscillator 1: degree 4

@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
-from roombots.optimize.angles import confine, wrap, wrapped_difference
+from roombots.optimize.core.angles import confine, wrap, wrapped_difference
 
 TWO_PI = 2 * math.pi
 angles = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from roombots.optimize import CatCMABaseline, EvalResult, make_optimizer, run
-from roombots.optimize.catcma import minimisation_values
+from roombots.optimize.baselines.catcma import minimisation_values
 
 from .problems import MixedProblem, chain_space
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from roombots.errors import RoombotsError
-from roombots.optimize.constriction import (
+from roombots.optimize.hybrid.constriction import (
     clamp_velocity,
     cognitive_term,
     constricted_velocity,
@@ -17,7 +17,7 @@ from roombots.optimize.constriction import (
     position_update,
     social_term,
 )
-from roombots.optimize.pso import PSOOptions, swarm_step
+from roombots.optimize.hybrid.pso import PSOOptions, swarm_step
 
 
 def test_clerc_kennedy_constant() -> None:

@@ -12,9 +12,9 @@ import roombots.cli.gait_cmd  # noqa: F401  (registers gait eval)
 import roombots.cli.optimize_cmd  # noqa: F401  (registers the commands)
 from roombots.cli.apps import app
 from roombots.errors import RoombotsError
-from roombots.optimize.demo import demo_hybrid_per
-from roombots.optimize.experiment import Experiment, RunSpec, best_gait_file
-from roombots.optimize.store import DONE, ExperimentStore
+from roombots.optimize.runs.experiment import Experiment, RunSpec, best_gait_file
+from roombots.optimize.runs.store import DONE, ExperimentStore
+from roombots.paper.demo.hybrid_per import demo_hybrid_per
 from roombots.robot.loader import load_robot
 from roombots.sim.engine import GaitEngine
 

@@ -17,7 +17,7 @@ from roombots.optimize import (
     make_optimizer,
     run,
 )
-from roombots.optimize.attractors import carry_over, social_attractors
+from roombots.optimize.hybrid.attractors import carry_over, social_attractors
 
 from .problems import MixedProblem, chain_space
 

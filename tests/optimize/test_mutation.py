@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
-from roombots.optimize.mutation import mutate_modes, pick_other
-from roombots.optimize.schedule import Probabilities
+from roombots.optimize.hybrid.mutation import mutate_modes, pick_other
+from roombots.optimize.hybrid.schedule import Probabilities
 
 N = 200_000
 

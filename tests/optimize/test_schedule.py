@@ -7,7 +7,7 @@ import pytest
 
 from roombots.errors import RoombotsError
 from roombots.optimize import ScheduleOptions, probabilities
-from roombots.optimize.schedule import local_probability, schedule_curves
+from roombots.optimize.hybrid.schedule import local_probability, schedule_curves
 
 
 def test_default_shapes() -> None:

@@ -15,7 +15,7 @@ from roombots.optimize import (
     ParameterLayout,
     restrict_space,
 )
-from roombots.optimize.space import RestrictedSpace, SearchSpace
+from roombots.optimize.core.space import RestrictedSpace, SearchSpace
 
 from .problems import chain_space
 

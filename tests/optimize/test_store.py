@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 from roombots.errors import RoombotsError
-from roombots.optimize.export import export_evaluations
-from roombots.optimize.store import DONE, RUNNING, EvaluationRow, ExperimentStore
+from roombots.optimize.runs.export import export_evaluations
+from roombots.optimize.runs.store import DONE, RUNNING, EvaluationRow, ExperimentStore
 
 SETTINGS = {"robot": "PER", "mode": "hybrid", "optimizer": "hybrid-pso", "seed": 3, "particles": 2,
             "iterations": 2, "fixed": []}

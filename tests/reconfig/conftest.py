@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from roombots.reconfig.cloud_cache import CloudTable
-from roombots.reconfig.planner import Tables
+from roombots.reconfig.grid.cloud_cache import CloudTable
+from roombots.reconfig.planning.planner import Tables
 
 
 @pytest.fixture(scope="session")

@@ -5,12 +5,12 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.messages import StatusMessage
-from roombots.reconfig.reach import CONFIGURATIONS
-from roombots.reconfig.recipe import load_recipe
-from roombots.reconfig.simulation import RunConfig, Simulation
-from roombots.reconfig.start import lying_state
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.agent.messages import StatusMessage
+from roombots.reconfig.grid.reach import CONFIGURATIONS
+from roombots.reconfig.planning.recipe import load_recipe
+from roombots.reconfig.run.simulation import RunConfig, Simulation
+from roombots.reconfig.run.start import lying_state
 from roombots.robot.metamodule import MetamoduleType, cells
 
 SMALL = load_recipe(str(Path(__file__).with_name("small.yaml")))
@@ -56,7 +56,7 @@ def test_decision_depends_on_what_it_was_told(tables) -> None:
     state = lying_state(me.kind, (blocker[0], blocker[1], 0), (0, 1))
     fake = StatusMessage(sender=7, time_s=t, foot=state.site, rotation=0, kind=me.kind,
                          config=state.config, cells=cells(me.kind, state.config, state.foot))
-    from roombots.reconfig.ports import rotation_of_frame
+    from roombots.reconfig.grid.ports import rotation_of_frame
 
     fake = dataclasses.replace(fake, rotation=rotation_of_frame(state.foot))
     told = dataclasses.replace(me, heard={**me.heard, 7: (fake, t)})

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 
-from roombots.reconfig.agent_options import AgentOptions
-from roombots.reconfig.agents import Controller
-from roombots.reconfig.beliefs import own_knowledge
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.messages import Pose
-from roombots.reconfig.recipe import load_recipe
-from roombots.reconfig.start import lying_state
+from roombots.reconfig.agent.agent_options import AgentOptions
+from roombots.reconfig.agent.agents import Controller
+from roombots.reconfig.agent.beliefs import own_knowledge
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.agent.messages import Pose
+from roombots.reconfig.planning.recipe import load_recipe
+from roombots.reconfig.run.start import lying_state
 from roombots.robot.metamodule import MetamoduleType
 
 KIND = MetamoduleType.SRZ
@@ -25,7 +25,7 @@ def _controller(ident: int, foot: tuple[int, int, int], tables) -> Controller:
 def test_a_neighbour_counts_where_it_stands_and_where_it_said_it_goes(tables) -> None:
     other = _controller(1, (10, 0, 0), tables)
     there = lying_state(KIND, (10, 2, 0), (1, 0))
-    from roombots.reconfig.ports import rotation_of_frame
+    from roombots.reconfig.grid.ports import rotation_of_frame
     from roombots.robot.metamodule import cells
 
     going = Pose(foot=there.site, rotation=rotation_of_frame(there.foot), config=there.config,

@@ -9,10 +9,10 @@ import pytest
 
 from roombots.lattice.rotations import third_turn_diagonal
 from roombots.lattice.transform import LatticeTransform
-from roombots.reconfig import clouds as cl
-from roombots.reconfig.cloud_cache import CloudTable, geometry_hash
-from roombots.reconfig.motion import moving_joints, sub_moves
-from roombots.reconfig.planner import apply
+from roombots.reconfig.grid import clouds as cl
+from roombots.reconfig.grid.cloud_cache import CloudTable, geometry_hash
+from roombots.reconfig.grid.motion import moving_joints, sub_moves
+from roombots.reconfig.planning.planner import apply
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, cells, head_frame
 
 C = LatticeConfiguration

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from roombots.reconfig.forcefield import (
+from roombots.reconfig.agent.forcefield import (
     Strategy,
     alpha_greedy,
     alpha_slope,

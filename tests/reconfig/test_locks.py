@@ -16,15 +16,15 @@ import dataclasses
 
 import numpy as np
 
-from roombots.reconfig.agent_options import AgentOptions
-from roombots.reconfig.agents import Controller
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.locks import asked_to_make_way
-from roombots.reconfig.messages import StatusMessage
-from roombots.reconfig.planner import State, after, has_exit
-from roombots.reconfig.ports import Site, frame_of, rotation_of_frame
-from roombots.reconfig.reach import LatticeConfiguration
-from roombots.reconfig.recipe import load_recipe
+from roombots.reconfig.agent.agent_options import AgentOptions
+from roombots.reconfig.agent.agents import Controller
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.agent.locks import asked_to_make_way
+from roombots.reconfig.agent.messages import StatusMessage
+from roombots.reconfig.grid.ports import Site, frame_of, rotation_of_frame
+from roombots.reconfig.grid.reach import LatticeConfiguration
+from roombots.reconfig.planning.planner import State, after, has_exit
+from roombots.reconfig.planning.recipe import load_recipe
 from roombots.robot.metamodule import MetamoduleType, cells
 
 FLOOR = (0, 0, -1)
@@ -72,7 +72,7 @@ def _status(c: Controller, t: float) -> StatusMessage:
 def test_a_blocked_metamodule_names_its_blocker_and_the_blocker_makes_way(tables) -> None:
     # A: the U of metamodule 5 above; B lying from (11, 4) along +x right beside it. A has no free
     # step with B there (and some without B); B has free steps.
-    from roombots.reconfig.start import lying_state
+    from roombots.reconfig.run.start import lying_state
 
     t = 50.0
     a = _controller(5, _state((13, 5, 0), 2, (0, 2, 1, -1, 2, 0)), tables, filled=6)
@@ -99,7 +99,7 @@ def test_a_blocked_metamodule_names_its_blocker_and_the_blocker_makes_way(tables
 
 
 def test_a_claimant_does_not_make_way(tables) -> None:
-    from roombots.reconfig.start import lying_state
+    from roombots.reconfig.run.start import lying_state
 
     t = 50.0
     a = _controller(5, _state((13, 5, 0), 2, (0, 2, 1, -1, 2, 0)), tables, filled=6)

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from roombots.reconfig import clouds as cl
-from roombots.reconfig.cloud_cache import CloudTable, all_local_keys
+from roombots.reconfig.grid import clouds as cl
+from roombots.reconfig.grid.cloud_cache import CloudTable, all_local_keys
 from roombots.robot.metamodule import MetamoduleType
 
 

@@ -41,18 +41,18 @@ from hypothesis import Phase, example, given, settings
 from hypothesis import strategies as st
 
 from roombots.lattice.transform import LatticeTransform
-from roombots.reconfig import agents
-from roombots.reconfig.cloud_cache import apply_halfcells
-from roombots.reconfig.clouds import HEMI_NAMES, hemisphere_halfcell
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.outcomes import DeadlockRule
-from roombots.reconfig.planner import Tables
-from roombots.reconfig.ports import Site, floor_site, frame_of
-from roombots.reconfig.reach import CONFIGURATIONS
-from roombots.reconfig.recipe import Recipe, load_recipe, parse_recipe
-from roombots.reconfig.simulation import RunConfig, run
-from roombots.reconfig.trace import TraceWriter, read_trace
-from roombots.reconfig.world import World
+from roombots.reconfig.agent import agents
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.grid.cloud_cache import apply_halfcells
+from roombots.reconfig.grid.clouds import HEMI_NAMES, hemisphere_halfcell
+from roombots.reconfig.grid.ports import Site, floor_site, frame_of
+from roombots.reconfig.grid.reach import CONFIGURATIONS
+from roombots.reconfig.grid.world import World
+from roombots.reconfig.planning.planner import Tables
+from roombots.reconfig.planning.recipe import Recipe, load_recipe, parse_recipe
+from roombots.reconfig.run.outcomes import DeadlockRule
+from roombots.reconfig.run.simulation import RunConfig, run
+from roombots.reconfig.run.trace import TraceWriter, read_trace
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, cells, head_frame, lattice_poses
 from roombots.robot.shapes import classify
 

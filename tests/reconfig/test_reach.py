@@ -6,8 +6,8 @@ import numpy as np
 
 from roombots.lattice.rotations import ROTATIONS
 from roombots.lattice.transform import LatticeTransform
-from roombots.reconfig.ports import Site, frame_of, rotation_of_frame, site_of_frame
-from roombots.reconfig.reach import CONFIGURATIONS, reach_table
+from roombots.reconfig.grid.ports import Site, frame_of, rotation_of_frame, site_of_frame
+from roombots.reconfig.grid.reach import CONFIGURATIONS, reach_table
 from roombots.robot.metamodule import MetamoduleType, cells, head_frame
 
 

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 from roombots.errors import RecipeError
-from roombots.reconfig.recipe import load_recipe, shipped_recipes
-from roombots.reconfig.recipe_check import validate
+from roombots.reconfig.planning.recipe import load_recipe, shipped_recipes
+from roombots.reconfig.planning.recipe_check import validate
 from roombots.robot.metamodule import MetamoduleType
 
 BASE = """\

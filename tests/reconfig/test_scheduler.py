@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from roombots.reconfig.scheduler import EventQueue
+from roombots.reconfig.run.scheduler import EventQueue
 
 
 def test_order_and_ties() -> None:

@@ -7,11 +7,11 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.recipe import load_recipe
-from roombots.reconfig.simulation import RunConfig, run
-from roombots.reconfig.trace import TraceWriter
-from roombots.reconfig.world import socket_sites
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.grid.world import socket_sites
+from roombots.reconfig.planning.recipe import load_recipe
+from roombots.reconfig.run.simulation import RunConfig, run
+from roombots.reconfig.run.trace import TraceWriter
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import Shape, classify
 
@@ -32,7 +32,7 @@ def _check(events: list[dict], recipe=SMALL) -> None:
         assert len(cells) == len(set(cells)), f"two metamodules share a cell at t={e['t']}"
         assert all(c[2] >= 0 for c in cells), "a metamodule below the floor"
         foot = e["foot"]
-        from roombots.reconfig.ports import Site
+        from roombots.reconfig.grid.ports import Site
 
         site = Site(tuple(foot["cell"]), tuple(foot["normal"]))
         assert world.static_site(site) or site in socket_sites(settled, world), "foot not latched"

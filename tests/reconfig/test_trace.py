@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from roombots.reconfig.forcefield import Strategy
-from roombots.reconfig.outcomes import DeadlockRule
-from roombots.reconfig.recipe import load_recipe
-from roombots.reconfig.simulation import RunConfig, run
-from roombots.reconfig.trace import TraceWriter, read_trace, replay_problems
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.planning.recipe import load_recipe
+from roombots.reconfig.run.outcomes import DeadlockRule
+from roombots.reconfig.run.simulation import RunConfig, run
+from roombots.reconfig.run.trace import TraceWriter, read_trace, replay_problems
 from roombots.robot.metamodule import MetamoduleType
 
 SMALL = load_recipe(str(Path(__file__).with_name("small.yaml")))

@@ -8,10 +8,10 @@ from collections import deque
 import numpy as np
 import pytest
 
-from roombots.reconfig import clouds as cl
-from roombots.reconfig.cloud_cache import apply_halfcells
-from roombots.reconfig.mobility import _below_floor, floor_steps, viable_states
-from roombots.reconfig.motion import (
+from roombots.reconfig.grid import clouds as cl
+from roombots.reconfig.grid.cloud_cache import apply_halfcells
+from roombots.reconfig.grid.mobility import _below_floor, floor_steps, viable_states
+from roombots.reconfig.grid.motion import (
     SubMove,
     after_leg,
     angles_at,
@@ -24,12 +24,12 @@ from roombots.reconfig.motion import (
     transition_time_s,
     waypoints,
 )
-from roombots.reconfig.orders import find_order, find_path
-from roombots.reconfig.planner import Knowledge
-from roombots.reconfig.reach import CONFIG_INDEX, CONFIGURATIONS
-from roombots.reconfig.start import lying_state
-from roombots.reconfig.waypoints import LEGS, MAX_LEGS, Waypoints, free_legs, leg_graph, waypoints_for
-from roombots.reconfig.world import World
+from roombots.reconfig.grid.orders import find_order, find_path
+from roombots.reconfig.grid.reach import CONFIG_INDEX, CONFIGURATIONS
+from roombots.reconfig.grid.waypoints import LEGS, MAX_LEGS, Waypoints, free_legs, leg_graph, waypoints_for
+from roombots.reconfig.grid.world import World
+from roombots.reconfig.planning.planner import Knowledge
+from roombots.reconfig.run.start import lying_state
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, cells
 
 PAR, SRZ = MetamoduleType.PAR, MetamoduleType.SRZ

@@ -10,7 +10,12 @@ import numpy as np
 import typer
 
 from roombots.cli.apps import cpg_app
-from roombots.cpg.figure7 import (
+from roombots.cpg.files import load_network, save_network
+from roombots.cpg.integrate import METHODS, Method, Trajectory, simulate, step_count
+from roombots.cpg.network import Network
+from roombots.cpg.trajectory_csv import write_trajectory_csv
+from roombots.errors import GaitError
+from roombots.paper.figure7 import (
     AMPLITUDE_WINDOW_S,
     DT_S,
     DURATION_S,
@@ -18,11 +23,6 @@ from roombots.cpg.figure7 import (
     PSI_RAD,
     figure7_network,
 )
-from roombots.cpg.files import load_network, save_network
-from roombots.cpg.integrate import METHODS, Method, Trajectory, simulate, step_count
-from roombots.cpg.network import Network
-from roombots.cpg.trajectory_csv import write_trajectory_csv
-from roombots.errors import GaitError
 
 
 def _method(value: str) -> Method:

@@ -9,7 +9,7 @@ import typer
 
 from roombots.cli.apps import app
 from roombots.cli.common import err_console, out_console
-from roombots.reconfig.demo import demo_cube
+from roombots.paper.demo.cube import demo_cube
 
 
 def check_and_render_builtins(out_dir: Path) -> list[dict[str, object]]:
@@ -72,7 +72,7 @@ def gait_video(engine: object, gait: object, stem: Path, *, quick: bool) -> dict
 
 def hybrid_per(out_dir: Path, *, quick: bool) -> dict[str, object]:
     """A short fully hybrid optimisation of PER and its best gait's video."""
-    from roombots.optimize.demo import demo_hybrid_per
+    from roombots.paper.demo.hybrid_per import demo_hybrid_per
     from roombots.robot.loader import load_robot
     from roombots.sim.engine import GaitEngine
     from roombots.sim.gait import load_gait

@@ -12,10 +12,10 @@ import typer
 from roombots.cli.apps import gait_app, reproduce_app
 from roombots.cli.common import emit_json, err_console
 from roombots.errors import RoombotsError
-from roombots.optimize.schedule import ScheduleOptions, schedule_curves
+from roombots.optimize.hybrid.schedule import ScheduleOptions, schedule_curves
 
 if TYPE_CHECKING:
-    from roombots.optimize.experiment import IterationReport
+    from roombots.optimize.runs.experiment import IterationReport
 
 
 @reproduce_app.command("fig9")
@@ -119,8 +119,8 @@ def optimize_command(
     a run after a crash with exactly the evaluations of an uninterrupted run."""
     from rich.progress import Progress
 
-    from roombots.optimize.experiment import Experiment, RunSpec, run_summary
-    from roombots.optimize.store import ExperimentStore
+    from roombots.optimize.runs.experiment import Experiment, RunSpec, run_summary
+    from roombots.optimize.runs.store import ExperimentStore
 
     spec = RunSpec(robot=robot, mode=mode, seed=seed, optimizer=optimizer, particles=particles,
                    iterations=iterations, fixed=_fixed(fix or []), duration_s=duration)
@@ -158,8 +158,8 @@ def best_command(
     as_json: Annotated[bool, typer.Option("--json", help="One JSON document on stdout.")] = False,
 ) -> None:
     """Write the best gait of a run as a gait file (``roombots gait eval`` reproduces its fitness)."""
-    from roombots.optimize.experiment import best_gait_file
-    from roombots.optimize.store import ExperimentStore
+    from roombots.optimize.runs.experiment import best_gait_file
+    from roombots.optimize.runs.store import ExperimentStore
 
     with ExperimentStore.open(db, create=False) as store:
         target = run_id if run_id is not None else store.latest_run()
@@ -187,8 +187,8 @@ def export_command(
     as_json: Annotated[bool, typer.Option("--json", help="One JSON document on stdout.")] = False,
 ) -> None:
     """Export the stored evaluations, one row each (a column per joint type and parameter)."""
-    from roombots.optimize.export import export_evaluations
-    from roombots.optimize.store import ExperimentStore
+    from roombots.optimize.runs.export import export_evaluations
+    from roombots.optimize.runs.store import ExperimentStore
 
     with ExperimentStore.open(db, create=False) as store:
         rows = export_evaluations(store, out, run_ids=run_id or None)
@@ -218,8 +218,8 @@ def fig10_command(
     """Best speed per robot and optimisation mode over repeated runs (paper Fig. 10)."""
     from rich.progress import Progress
 
-    from roombots.optimize.fig10 import Fig10Options, draw_fig10, fig10_document, run_fig10, write_summary
-    from roombots.optimize.store import ExperimentStore
+    from roombots.optimize.runs.store import ExperimentStore
+    from roombots.paper.fig10 import Fig10Options, draw_fig10, fig10_document, run_fig10, write_summary
 
     options = Fig10Options(robots=_names(robots, "--robots"), modes=_names(modes, "--modes"), runs=runs,
                            particles=particles, iterations=iterations, duration_s=duration, seed=seed)

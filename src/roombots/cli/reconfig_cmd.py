@@ -35,8 +35,8 @@ def _kind(name: str) -> Any:
 
 
 def _tables(cache_dir: Path | None) -> Any:
-    from roombots.reconfig.cloud_cache import CloudTable
-    from roombots.reconfig.planner import Tables
+    from roombots.reconfig.grid.cloud_cache import CloudTable
+    from roombots.reconfig.planning.planner import Tables
 
     return Tables(CloudTable(cache_dir=cache_dir))
 
@@ -63,12 +63,12 @@ def run_cmd(
     cache_dir: CacheDir = None,
 ) -> None:
     """Run one reconfiguration; exit 0 whatever the outcome, 2 on bad input."""
-    from roombots.reconfig.experiments import INITIAL_SHIFTS
-    from roombots.reconfig.forcefield import Strategy
-    from roombots.reconfig.recipe import load_recipe
-    from roombots.reconfig.recipe_check import validate
-    from roombots.reconfig.simulation import RunConfig, run
-    from roombots.reconfig.trace import TraceWriter
+    from roombots.paper.table1 import INITIAL_SHIFTS
+    from roombots.reconfig.agent.forcefield import Strategy
+    from roombots.reconfig.planning.recipe import load_recipe
+    from roombots.reconfig.planning.recipe_check import validate
+    from roombots.reconfig.run.simulation import RunConfig, run
+    from roombots.reconfig.run.trace import TraceWriter
 
     t = _kind(kind)
     try:
@@ -105,7 +105,7 @@ def clouds_build(
     """Compute every local sweep of the chosen types and write the cache file."""
     from rich.progress import Progress
 
-    from roombots.reconfig.cloud_cache import CloudTable, build
+    from roombots.reconfig.grid.cloud_cache import CloudTable, build
     from roombots.robot.metamodule import MetamoduleType
 
     types = [_kind(k) for k in kinds] if kinds else list(MetamoduleType)
@@ -129,7 +129,7 @@ def clouds_show(
     cache_dir: CacheDir = None,
 ) -> None:
     """Show the cache (file, version, hash, entries) or one transition's cloud."""
-    from roombots.reconfig.cloud_cache import FORMAT_VERSION, CloudTable
+    from roombots.reconfig.grid.cloud_cache import FORMAT_VERSION, CloudTable
 
     table = CloudTable(cache_dir=cache_dir)
     doc: dict[str, Any] = {"file": str(table.path), "exists": table.path.exists(),
@@ -162,8 +162,8 @@ def _steps(text: str, option: str) -> Any:
 
 
 def _transition(table: Any, kind: Any, start: str, end: str, order: str | None) -> dict[str, Any]:
-    from roombots.reconfig.motion import moving_joints
-    from roombots.reconfig.orders import find_order
+    from roombots.reconfig.grid.motion import moving_joints
+    from roombots.reconfig.grid.orders import find_order
 
     a, b = _steps(start, "--from"), _steps(end, "--to")
     if order:
@@ -192,7 +192,7 @@ def animate_cmd(
     frames: Annotated[int, typer.Option(help="Number of frames.")] = 120,
 ) -> None:
     """Render a 3D animation of a run from its trace."""
-    from roombots.reconfig.animate import animate
+    from roombots.viz.reconfig_animation import animate
 
     if not trace.exists():
         raise RoombotsError(f"trace {trace}: file: no such file")
@@ -212,8 +212,8 @@ def table1_cmd(
     """Run the 36 cube experiments of Table 1 and print them beside the paper's."""
     from rich.progress import Progress
 
-    from roombots.reconfig.cloud_cache import CloudTable, build
-    from roombots.reconfig.experiments import run_table1, table1_markdown, totals
+    from roombots.paper.table1 import run_table1, table1_markdown, totals
+    from roombots.reconfig.grid.cloud_cache import CloudTable, build
     from roombots.robot.metamodule import MetamoduleType
 
     table = CloudTable(cache_dir=cache_dir)
@@ -241,7 +241,7 @@ def fig6_cmd(
     cache_dir: CacheDir = None,
 ) -> None:
     """Foot traces and V_f quivers of 4 metamodules: greedy SRS beside slope SRZ."""
-    from roombots.reconfig.figure6 import figure6
+    from roombots.paper.figure6 import figure6
 
     tables = _tables(cache_dir)
     path = figure6(out, tables)
@@ -256,7 +256,7 @@ def bench_cmd(
     cache_dir: CacheDir = None,
 ) -> None:
     """Wall time per simulated move for 4, 16 and 64 metamodules."""
-    from roombots.reconfig.bench import bench
+    from roombots.paper.bench_reconfig import bench
 
     counts = [int(v) for v in sizes.split(",") if v.strip()]
     tables = _tables(cache_dir)

@@ -16,10 +16,10 @@ import numpy as np
 
 from roombots.cpg.arrays import FloatArray
 from roombots.cpg.equations import amplitude_rate, phase_rate, servo_output
-from roombots.cpg.fast import fast_path_applies, integrate_fast
-from roombots.cpg.fast_terms import run_outputs
+from roombots.cpg.fast.jit import Backend
+from roombots.cpg.fast.path import fast_path_applies, integrate_fast
+from roombots.cpg.fast.terms import run_outputs
 from roombots.cpg.feedback import Feedback, Sensors
-from roombots.cpg.jit import Backend
 from roombots.cpg.network import Network
 from roombots.cpg.schedule import Params, breakpoints, params_at, split_interval
 from roombots.errors import GaitError
@@ -184,7 +184,7 @@ def simulate(
     Returns theta, phi, r of shape ``(batch, steps+1, n_osc)`` at ``t_k = k dt`` for
     ``k = 0..steps`` (``steps = duration / dt``), starting from ``state`` (default: the
     network's ``phi0``, ``r0``). RK4 runs without modulations take the fast path of
-    :mod:`roombots.cpg.fast` (the same steps to round-off); ``fast=False`` forces the
+    :mod:`roombots.cpg.fast.path` (the same steps to round-off); ``fast=False`` forces the
     step-by-step path of :func:`advance`, which handles every case. ``backend`` picks the fast
     path's RK4 loop: the compiled kernel (``"numba"``), the numpy reference (``"numpy"``), or the
     kernel when numba is importable (``"auto"``).

@@ -10,19 +10,19 @@ Public API:
 - driving: :func:`run`; checkpoints: :func:`save_checkpoint`, :func:`load_checkpoint`
 """
 
-from roombots.optimize.base import Optimizer, RunConfig
-from roombots.optimize.candidates import Best, Candidate, EvalResult, Evaluator
-from roombots.optimize.catcma import CatCMABaseline
-from roombots.optimize.checkpoint import dumps, load_checkpoint, loads, save_checkpoint
-from roombots.optimize.driver import run
-from roombots.optimize.factory import ALGORITHMS, make_optimizer, restore_optimizer
-from roombots.optimize.gait_space import GaitSearchSpace
-from roombots.optimize.hybrid import HybridOptions, HybridPSO
-from roombots.optimize.modes import OPTIMISATION_MODES, restrict_space
-from roombots.optimize.pso import PSOOptions
-from roombots.optimize.random_search import RandomSearch
-from roombots.optimize.schedule import ScheduleOptions, probabilities
-from roombots.optimize.space import MOVEMENT_TYPES, Modes, ParameterLayout, SearchSpace
+from roombots.optimize.baselines.catcma import CatCMABaseline
+from roombots.optimize.baselines.random_search import RandomSearch
+from roombots.optimize.core.base import Optimizer, RunConfig
+from roombots.optimize.core.candidates import Best, Candidate, EvalResult, Evaluator
+from roombots.optimize.core.driver import run
+from roombots.optimize.core.gait_space import GaitSearchSpace
+from roombots.optimize.core.modes import OPTIMISATION_MODES, restrict_space
+from roombots.optimize.core.space import MOVEMENT_TYPES, Modes, ParameterLayout, SearchSpace
+from roombots.optimize.hybrid.hybrid_pso import HybridOptions, HybridPSO
+from roombots.optimize.hybrid.pso import PSOOptions
+from roombots.optimize.hybrid.schedule import ScheduleOptions, probabilities
+from roombots.optimize.runs.checkpoint import dumps, load_checkpoint, loads, save_checkpoint
+from roombots.optimize.runs.factory import ALGORITHMS, make_optimizer, restore_optimizer
 
 __all__ = [
     "ALGORITHMS",

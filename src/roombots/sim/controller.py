@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from roombots.cpg import CpgTopology, Network, gait_network, mode_codes, simulate
-from roombots.cpg.jit import Backend, njit, use_numba
+from roombots.cpg.fast.jit import Backend, njit, use_numba
 from roombots.robot.assembly import actuated_neighbours
 from roombots.robot.description import RobotDescription
 from roombots.robot.module import JOINT_BY_NAME
@@ -123,7 +123,7 @@ class GaitController:
         Step k applies theta(t_k) of the CPG (t_k = k dt) to the actuated joints, slewed at the
         speed limit; the other joints hold their initial angle (the slew leaves them there, so
         only the actuated joints are slewed). ``fast=False`` integrates the CPG on the general
-        step-by-step path instead of the fast one (equal to round-off; see roombots.cpg.fast);
+        step-by-step path instead of the fast one (equal to round-off; see roombots.cpg.fast.path);
         ``backend`` picks the compiled (``"numba"``) or numpy loops of the fast path and the slew.
         """
         s = self.settings

@@ -1,0 +1,144 @@
+"""The paper's reconfiguration experiments: Table 1 (36 runs) and the data of Fig. 6.
+
+Table 1 protocol: the ``cube`` recipe, 4 metamodules lying straight (I) on the floor about 20
+cells (Manhattan) from the structure, 4 types x 3 strategies x 3 initial conditions (the start
+layout shifted by ``INITIAL_SHIFTS``; initial condition i also seeds the run's random
+generator with i).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.planning.planner import Tables
+from roombots.reconfig.planning.recipe import Recipe, load_recipe
+from roombots.reconfig.run.simulation import RunConfig, run
+from roombots.reconfig.run.trace import TraceWriter
+from roombots.robot.metamodule import MetamoduleType
+
+INITIAL_SHIFTS: tuple[tuple[int, int], ...] = ((0, 0), (2, 1), (-2, 2))
+"""Start-layout shifts (x, y) of the three initial conditions, cells."""
+
+TYPES_ORDER = (MetamoduleType.PAR, MetamoduleType.PER, MetamoduleType.SRS, MetamoduleType.SRZ)
+STRATEGIES = (Strategy.GREEDY, Strategy.SLOPE, Strategy.STEP)
+
+PAPER_TABLE1: dict[str, list[tuple[int, str]]] = {
+    "PAR": [(33, "*"), (27, "ok"), (44, "*"), (66, "*"), (38, "2"), (31, "*"), (61, "*"), (37, "2"), (47, "*")],
+    "PER": [(31, "*"), (23, "ok"), (25, "*"), (39, "*"), (24, "1"), (26, "ok"), (29, "ok"), (27, "1"), (20, "ok")],
+    "SRS": [(18, "ok"), (22, "ok"), (22, "ok"), (38, "*"), (26, "3"), (28, "5"), (26, "ok"), (27, "ok"), (27, "1")],
+    "SRZ": [(24, "ok"), (23, "1"), (22, "ok"), (23, "ok"), (24, "ok"), (26, "ok"), (34, "1"), (23, "ok"), (25, "ok")],
+}
+"""Table 1 of the paper: per type, exp1..exp9 (greedy 1-3, slope 4-6, step 7-9): average moves
+and "ok" (assembled), "*" (dead-lock) or the number of collisions (assembled)."""
+PAPER_TOTALS = {"assembled": 26, "deadlocks": 10, "collisions": 17, "mean_moves": 30.2}
+
+
+@dataclass(frozen=True, kw_only=True)
+class Experiment:
+    """One Table 1 cell."""
+
+    kind: MetamoduleType
+    strategy: Strategy
+    initial: int
+
+
+def experiments() -> list[Experiment]:
+    """The 36 experiments in the paper's order (type rows; strategy, then initial condition)."""
+    return [Experiment(kind=k, strategy=s, initial=i)
+            for k in TYPES_ORDER for s in STRATEGIES for i in range(len(INITIAL_SHIFTS))]
+
+
+def run_experiment(exp: Experiment, tables: Tables, recipe: Recipe | None = None,
+                   trace: TraceWriter | None = None) -> dict[str, Any]:
+    """Run one experiment; the JSON record of ``reproduce table1``."""
+    recipe = recipe or load_recipe("cube")
+    config = RunConfig(recipe=recipe, kind=exp.kind, strategy=exp.strategy, seed=exp.initial,
+                       shift=INITIAL_SHIFTS[exp.initial])
+    t0 = time.perf_counter()
+    result = run(config, tables, trace)
+    return {"type": exp.kind.name, "strategy": exp.strategy.value, "initial": exp.initial + 1,
+            "wall_s": round(time.perf_counter() - t0, 2), "success": result.success, "deadlock": result.deadlock,
+            "collisions": result.collisions, "average_moves": round(result.average_moves, 2),
+            "moves_per_metamodule": list(result.moves_per_metamodule),
+            "sim_time_s": round(result.sim_time_s, 1), "reason": result.reason}
+
+
+def _worker(args: tuple[int, str | None]) -> dict[str, Any]:
+    from pathlib import Path
+
+    from roombots.reconfig.grid.cloud_cache import CloudTable
+
+    index, cache_dir = args
+    tables = Tables(CloudTable(cache_dir=Path(cache_dir) if cache_dir else None))
+    return run_experiment(experiments()[index], tables)
+
+
+def run_table1(workers: int = 2, cache_dir: str | None = None,
+               progress: Callable[[int, int], None] | None = None) -> list[dict[str, Any]]:
+    """Run all 36 experiments (in ``workers`` processes, grouped by type); paper order."""
+    exps = experiments()
+    order = list(range(len(exps)))
+    results: dict[int, dict[str, Any]] = {}
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            for done, (i, rec) in enumerate(zip(order, pool.map(
+                    _worker, [(i, cache_dir) for i in order], chunksize=3), strict=True), 1):
+                results[i] = rec
+                if progress:
+                    progress(done, len(exps))
+    else:
+        for done, i in enumerate(order, 1):
+            results[i] = _worker((i, cache_dir))
+            if progress:
+                progress(done, len(exps))
+    return [results[i] for i in order]
+
+
+def totals(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """Totals in the paper's terms (collisions counted in assembled runs, as in Table 1)."""
+    assembled = [r for r in records if r["success"]]
+    per_type = {}
+    for k in TYPES_ORDER:
+        rows = [r["average_moves"] for r in records if r["type"] == k.name]
+        per_type[k.name] = round(sum(rows) / max(1, len(rows)), 1)
+    return {
+        "experiments": len(records), "assembled": len(assembled),
+        "deadlocks": sum(1 for r in records if r["deadlock"]),
+        "collisions": sum(r["collisions"] for r in assembled),
+        "collisions_all_runs": sum(r["collisions"] for r in records),
+        "mean_moves": round(sum(r["average_moves"] for r in records) / max(1, len(records)), 1),
+        "mean_moves_per_type": per_type, "paper": PAPER_TOTALS,
+    }
+
+
+def cell(record: dict[str, Any]) -> str:
+    """A Table 1 cell: average moves, then a tick, a star (dead-lock) or the collisions."""
+    mark = "*" if not record["success"] else ("✓" if record["collisions"] == 0 else str(record["collisions"]))
+    return f"{record['average_moves']:.0f} {mark}"
+
+
+def table1_markdown(records: list[dict[str, Any]]) -> str:
+    """Table 1 in the paper's layout, ours beside the paper's, with totals."""
+    head = ["type"] + [f"{s.value} exp{3 * j + i + 1}" for j, s in enumerate(STRATEGIES) for i in range(3)]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for k in TYPES_ORDER:
+        rows = [r for r in records if r["type"] == k.name]
+        lines.append("| " + " | ".join([f"{k.name} (ours)"] + [cell(r) for r in rows]) + " |")
+        paper = [f"{m} {'✓' if t == 'ok' else t}" for m, t in PAPER_TABLE1[k.name]]
+        lines.append("| " + " | ".join([f"{k.name} (paper)"] + paper) + " |")
+    t = totals(records)
+    lines += ["", "| total | ours | paper |", "|---|---|---|",
+              f"| assembled | {t['assembled']} of {t['experiments']} | 26 of 36 |",
+              f"| dead-locks | {t['deadlocks']} | 10 |",
+              f"| collisions (assembled runs) | {t['collisions']} | 17 |",
+              f"| mean moves per metamodule | {t['mean_moves']} | 30.2 |"]
+    per = t["mean_moves_per_type"]
+    lines.append("| mean moves PAR / PER / SRS / SRZ | "
+                 f"{per['PAR']} / {per['PER']} / {per['SRS']} / {per['SRZ']} | 42.7 / 27.1 / 26.0 / 24.9 |")
+    return "\n".join(lines) + "\n"

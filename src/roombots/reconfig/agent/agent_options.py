@@ -1,0 +1,57 @@
+"""A controller's behaviour parameters and the decisions it makes (``roombots.reconfig.agent.agents``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from roombots.reconfig.agent.forcefield import Strategy
+from roombots.reconfig.grid.motion import Move
+
+
+@dataclass(frozen=True, kw_only=True)
+class AgentOptions:
+    """Behaviour parameters of a controller."""
+
+    strategy: Strategy
+    plan_depth: int = 3
+    """Approach layers used (steps before the arrival on the seed's site)."""
+    pause_s: float = 1.0
+    """Greedy pause: time before checking again, s (own clock)."""
+    wait_s: float = 2.0
+    """Time before trying again when no move is free, s (own clock)."""
+    lookahead: float = 1.0
+    """Weight of the next floor step's projection on V_f in a step's score."""
+    revisit_penalty: float = 0.75
+    """Score penalty (cells) per time a step's new foot cell is among its last foot cells."""
+    memory: int = 12
+    """Number of its last foot cells it remembers (against walking in circles)."""
+    max_candidates: int = 60
+    """Candidate steps tried per decision (best first); every one once it is stuck (``patience``
+    waits with nothing free)."""
+    staging_cells: tuple[float, float] = (5.0, 7.0)
+    """A metamodule whose target is not active yet backs off when closer to it than the first
+    distance and waits when within the second, cells."""
+    patience: int = 3
+    """Waits of a claimed metamodule whose plan only neighbours block, before it walks on."""
+    message_ttl_s: float = 15.0
+    """A status message is forgotten this long after it was heard, even by a metamodule that has
+    not moved since (its sender may have walked out of range), s; longer than a transition,
+    so a neighbour in range is always known."""
+    detours: bool = True
+    """Waypoint transitions allowed, after direct ones (False: direct paths only, the controller
+    as it was before waypoint transitions)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class Decision:
+    """What a controller does next."""
+
+    action: Literal["move", "wait", "pause", "settle", "idle"]
+    move: Move | None = None
+    wait_s: float = 0.0
+    claim: int | None = None
+    """Seed claimed by this decision (broadcast "taken")."""
+    target: int | None = None
+    field: tuple[float, float, float] | None = None
+    """V_f at the decision (eq. 1)."""

@@ -1,0 +1,282 @@
+"""Discrete-event simulation of a reconfiguration run: the ground truth around the controllers.
+
+The simulator owns the true state of every metamodule and a seeded event queue; controllers
+only see messages. Timing: each metamodule's clock runs at its own rate (1 +- ``clock_spread``,
+drawn once) and every step takes (joint time + latch + unlatch) on that clock plus a seeded
+jitter, so knowledge can be out of date; the joint time is the sum of the transition's legs (a
+waypoint path takes longer than a direct one). Collisions: when a transition starts, its swept cloud
+is checked against the cells of every standing metamodule and the clouds of every metamodule
+in motion, at hemisphere resolution (half-cells, ``roombots.reconfig.grid.clouds``), and its end
+cells against the cells every other metamodule stands in or is moving to; on overlap the one
+starting later (this one) aborts and returns to its start (counted once; going half way along
+its legs and back takes its joint time), so static states never overlap.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from roombots.lattice.cells import Cell, manhattan
+from roombots.reconfig.agent.agents import AgentOptions, Controller, Decision
+from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy
+from roombots.reconfig.agent.messages import SeedMessage, StatusMessage
+from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
+from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
+from roombots.reconfig.planning.planner import Tables
+from roombots.reconfig.planning.recipe import Recipe
+from roombots.reconfig.run.outcomes import DeadlockRule, ProgressTracker, RunResult
+from roombots.reconfig.run.start import start_states, states_at
+from roombots.reconfig.run.trace import TraceWriter, state_fields
+from roombots.robot.metamodule import MetamoduleType
+from roombots.robot.metamodule import cells as config_cells
+from roombots.robot.shapes import classify
+
+
+@dataclass(frozen=True, kw_only=True)
+class RunConfig:
+    """Parameters of one run."""
+
+    recipe: Recipe
+    kind: MetamoduleType
+    strategy: Strategy
+    seed: int = 0
+    """Seed of the run's random generator (clocks, jitter, start offsets)."""
+    metamodules: int | None = None
+    """Number of metamodules (default: the recipe's start layout)."""
+    shift: tuple[int, int] = (0, 0)
+    """Shift of the start layout (x, y), cells."""
+    clock_spread: float = 0.1
+    """Metamodule clock rates are drawn uniformly in 1 +- this."""
+    step_jitter_s: float = 0.5
+    """Each step lasts up to this much longer (uniform), s."""
+    start_spread_s: float = 3.0
+    """First decisions are spread uniformly over this time, s."""
+    rule: DeadlockRule = DeadlockRule()
+    plan_depth: int = 3
+    feet: tuple[tuple[int, int], ...] | None = None
+    """Explicit start foot cells (x, y) instead of the recipe's row layout."""
+
+
+@dataclass
+class _Body:
+    """True state of one metamodule."""
+
+    controller: Controller
+    clock: float
+    moving: Move | None = None
+
+    def solid(self, tables: Tables) -> frozenset[HalfCell]:
+        """Half-cells it fills now: its swept cloud while moving, else its hemispheres."""
+        if self.moving is not None:
+            return self.moving.free_halfcells
+        c = self.controller
+        return frozenset(apply_halfcells(c.state.foot, tables.clouds.halfcells(c.kind, c.state.config)))
+
+    def claimed_cells(self) -> frozenset[Cell]:
+        """Cells it stands in now, or will stand in at the end of its transition."""
+        cells = set(self.controller.cells())
+        if self.moving is not None:
+            m = self.moving
+            cells |= set(config_cells(self.controller.kind, m.end, m.foot))
+        return frozenset(cells)
+
+
+class Simulation:
+    """One run; :meth:`run` returns the outcome and writes the trace."""
+
+    def __init__(self, config: RunConfig, tables: Tables, trace: TraceWriter | None = None) -> None:
+        from roombots.reconfig.run.scheduler import EventQueue
+
+        self.config = config
+        self.tables = tables
+        self.trace = trace or TraceWriter()
+        self.rng = np.random.default_rng(config.seed)
+        self.queue = EventQueue()
+        self.seeds = config.recipe.seeds_for(config.kind)
+        self.collisions = 0
+        self.backoff: dict[int, float] = {}
+        self.filled: set[int] = set()
+        self.tracker = ProgressTracker(config.rule)
+        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth)
+        n = config.metamodules or config.recipe.start.metamodules
+        if config.feet is not None:
+            states = states_at(config.kind, config.recipe, list(config.feet))
+        else:
+            states = start_states(config.kind, config.recipe, n, config.shift)
+        self.bodies = [
+            _Body(Controller(ident=i, kind=config.kind, state=s, seeds=self.seeds,
+                             world=config.recipe.world, tables=tables, options=options),
+                  clock=float(1.0 + self.rng.uniform(-config.clock_spread, config.clock_spread)))
+            for i, s in enumerate(states)
+        ]
+
+    # -- helpers ------------------------------------------------------------------------
+    def _fields(self, body: _Body) -> dict[str, Any]:
+        c = body.controller
+        return state_fields(c.kind, c.state, c.foot_end)
+
+    def _broadcast_seed(self, time_s: float, sender: int, seed: int, status: str,
+                        final: StatusMessage | None = None) -> None:
+        msg = SeedMessage(sender=sender, time_s=time_s, seed=seed, status=status,  # type: ignore[arg-type]
+                          final=final)
+        for b in self.bodies:
+            b.controller.receive(msg, time_s)
+        self.trace.write(time_s, sender, f"seed_{status}", seed=seed)
+        self.tracker.progress(time_s)
+
+    def _broadcast_status(self, time_s: float, body: _Body, move: Move | None) -> None:
+        msg = body.controller.status(time_s, move)
+        foot = np.asarray(msg.foot.cell, float)
+        for other in self.bodies:
+            oc = other.controller
+            if oc is body.controller or oc.settled:
+                continue
+            if float(np.linalg.norm(np.asarray(oc.state.site.cell, float) - foot)) <= MESSAGE_RANGE_CELLS:
+                oc.receive(msg, time_s)
+        self.trace.write(time_s, msg.sender, "status", foot={"cell": list(msg.foot.cell),
+                                                             "rotation": msg.rotation})
+
+    def _settle(self, time_s: float, body: _Body, seed: int) -> None:
+        c = body.controller
+        c.settled = True
+        self.filled.add(seed)
+        self.trace.write(time_s, c.ident, "settled", seed=seed, **self._fields(body))
+        self._broadcast_seed(time_s, c.ident, seed, "filled", final=c.status(time_s))
+
+    # -- events -------------------------------------------------------------------------
+    def _tick(self, time_s: float, body: _Body) -> None:
+        c = body.controller
+        if c.settled:
+            return
+        decision = c.decide(time_s)
+        self._broadcast_status(time_s, body, decision.move if decision.action == "move" else None)
+        if decision.claim is not None and c.claimed is None:
+            c.claimed = decision.claim
+            self._broadcast_seed(time_s, c.ident, decision.claim, "taken")
+        if decision.action == "settle" and c.claimed is not None:
+            self._settle(time_s, body, c.claimed)
+        elif decision.action == "move" and decision.move is not None:
+            self._start_move(time_s, body, decision)
+        else:
+            wait = max(decision.wait_s, 0.5) * body.clock
+            self.trace.write(time_s, c.ident, decision.action, wait_s=round(wait, 6))
+            self.queue.push(time_s + wait, c.ident, "tick")
+
+    def _start_move(self, time_s: float, body: _Body, decision: Decision) -> None:
+        c = body.controller
+        move = decision.move
+        assert move is not None
+        end_cells = frozenset(config_cells(c.kind, move.end, move.foot))
+        hits = [o.controller.ident for o in self.bodies if o is not body and (
+            not move.free_halfcells.isdisjoint(o.solid(self.tables))
+            or not end_cells.isdisjoint(o.claimed_cells()))]
+        duration = (move.joint_time_s + LATCH_TIME_S + UNLATCH_TIME_S) * body.clock
+        duration += float(self.rng.uniform(0.0, self.config.step_jitter_s))
+        c.started(time_s)
+        body.moving = move
+        self.trace.write(time_s, c.ident, "move_start", to=list(move.end.steps),
+                         order=list(move.order), legs=[[j, d] for j, d in move.path],
+                         latch=move.latch.to_json() if move.latch else None,
+                         duration_s=round(duration, 6), field=decision.field, target=decision.target,
+                         cloud=sorted(list(x) for x in move.free_cells), **self._fields(body))
+        if hits:
+            self.collisions += 1
+            back = move.joint_time_s * body.clock
+            self.trace.write(time_s, c.ident, "abort", **{"with": hits})
+            c.bumped(hits, time_s)
+            self.queue.push(time_s + back, c.ident, "abort_end")
+            self.backoff[c.ident] = float(self.rng.uniform(1.0, 4.0)) * body.clock
+        else:
+            self.queue.push(time_s + duration, c.ident, "move_end")
+
+    def _end_move(self, time_s: float, body: _Body, aborted: bool) -> None:
+        c = body.controller
+        move = body.moving
+        body.moving = None
+        if move is not None and not aborted:
+            c.completed(move)
+        self.trace.write(time_s, c.ident, "abort_end" if aborted else "move_end", **self._fields(body))
+        target = c.target()
+        dist = manhattan(c.state.site.cell, self.seeds[target].foot.cell) if target is not None else 0
+        self.tracker.moved(time_s, c.ident, target, dist)
+        if c.claimed is not None and c.fills(self.seeds[c.claimed]):
+            self._settle(time_s, body, c.claimed)
+        else:
+            self.queue.push(time_s + self.backoff.pop(c.ident, 0.0), c.ident, "tick")
+
+    # -- run ----------------------------------------------------------------------------
+    def start(self) -> None:
+        """Write the run header, place the metamodules and schedule their first ticks."""
+        cfg = self.config
+        self.trace.write(0.0, None, "run_start", recipe=cfg.recipe.name, type=cfg.kind.name,
+                         strategy=cfg.strategy.value, seed=cfg.seed, metamodules=len(self.bodies),
+                         seeds=[{"shape": s.shape.value, "foot": s.foot.to_json(),
+                                 "cells": [list(c) for c in s.cells]} for s in self.seeds])
+        for b in self.bodies:
+            self.trace.write(0.0, b.controller.ident, "placed", **self._fields(b))
+            self.queue.push(float(self.rng.uniform(0.0, cfg.start_spread_s)), b.controller.ident,
+                            "tick")
+        self.reason = ""
+
+    def step(self) -> bool:
+        """Process one event; False once the run is over (success, dead-lock or no events)."""
+        if not len(self.queue):
+            return False
+        ev = self.queue.pop()
+        body = self.bodies[ev.agent]
+        if ev.kind == "tick":
+            self._tick(ev.time_s, body)
+        else:
+            self._end_move(ev.time_s, body, aborted=ev.kind == "abort_end")
+        if len(self.filled) == len(self.seeds):
+            return False
+        active = sum(1 for b in self.bodies if not b.controller.settled
+                     and b.controller.target() is not None)
+        if active == 0:
+            self.reason = "no metamodule left to fill the remaining seeds"
+            return False
+        stalled = self.tracker.stalled(ev.time_s, active)
+        if stalled:
+            self.reason = stalled
+            return False
+        return True
+
+    def finish(self) -> RunResult:
+        """The outcome; writes the last events and closes the trace."""
+        success = len(self.filled) == len(self.seeds) and self._verify()
+        deadlock = not success
+        t = self.queue.now_s
+        if deadlock:
+            self.trace.write(t, None, "deadlock", reason=self.reason)
+        result = RunResult(success=success, deadlock=deadlock, reason=self.reason or "assembled",
+                           collisions=self.collisions,
+                           moves_per_metamodule=tuple(b.controller.moves for b in self.bodies),
+                           sim_time_s=t, seeds_filled=len(self.filled), seeds_total=len(self.seeds))
+        self.trace.write(t, None, "run_end", **result.to_json())
+        self.trace.close()
+        return result
+
+    def run(self) -> RunResult:
+        """Simulate until success, dead-lock or the time limit."""
+        self.start()
+        while self.step():
+            pass
+        return self.finish()
+
+    def _verify(self) -> bool:
+        """Every seed holds a settled metamodule in exactly its cells, with the right shape."""
+        settled = {frozenset(b.controller.cells()): b for b in self.bodies if b.controller.settled}
+        for s in self.seeds:
+            b = settled.get(frozenset(s.cells))
+            if b is None or classify(b.controller.cells()) is not s.shape:
+                return False
+        return True
+
+
+def run(config: RunConfig, tables: Tables, trace: TraceWriter | None = None) -> RunResult:
+    """Run one simulation."""
+    return Simulation(config, tables, trace).run()
+
