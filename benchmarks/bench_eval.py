@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from roombots.cli.bench_cmd import measure_eval
+from roombots.paper.bench_eval import measure_eval
 
 ROBOTS = ("quad6", "SRZ")
 TARGET = 0.9

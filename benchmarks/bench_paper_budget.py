@@ -32,7 +32,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from roombots.optimize.runs.experiment import Experiment, RunSpec, best_gait_file
 from roombots.optimize.runs.store import DONE, ExperimentStore
-from roombots.paper.fig10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_seed
+from roombots.paper.figure10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_seed
 from roombots.sim.fidelity import timestep_check
 
 ROBOTS = ("PER", "quad6")

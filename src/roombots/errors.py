@@ -15,3 +15,7 @@ class GaitError(RoombotsError):
 
 class RecipeError(RoombotsError):
     """A seeding recipe is malformed or cannot be built."""
+
+
+class GoalError(RoombotsError):
+    """A furniture goal file is malformed, or its structure cannot be planned (a refusal)."""

@@ -64,33 +64,33 @@ def _edit(change: Callable[[dict[str, Any]], None]) -> dict[str, Any]:
 
 BAD: list[tuple[str, Callable[[dict[str, Any]], None], str]] = [
     ("unknown coupling name", lambda d: d["couplings"][0].update(j="zz"),
-     "couplings[0] (a <- zz): j names an unknown oscillator 'zz'"),
+     "couplings[0].j: unknown oscillator 'zz' (oscillators: a, b)"),
     ("wrong mode", lambda d: d["oscillators"][1].update(mode="spin"),
-     "oscillators[1] 'b': mode must be oscillation, rotation or locked, got 'spin'"),
+     "oscillators[1].mode: must be 'oscillation', 'rotation' or 'locked', got \"spin\""),
     ("missing parameter", lambda d: d["oscillators"][0].pop("a"),
-     "oscillators[0] 'a': missing parameter 'a'"),
+     "oscillators[0].a: missing"),
     ("non-numeric", lambda d: d["oscillators"][0].update(R="big"),
-     "oscillators[0] 'a': R must be a number, got \"big\""),
+     "oscillators[0].R: must be a finite number, got \"big\""),
     ("boolean", lambda d: d["oscillators"][0].update(nu_hz=True),
-     "nu_hz must be a number, got true"),
-    ("null", lambda d: d["couplings"][0].update(psi=None), "psi must be a number, got null"),
-    ("typo key", lambda d: d["oscillators"][0].update(nu=0.3), "unknown key 'nu'"),
+     "oscillators[0].nu_hz: must be a finite number, got true"),
+    ("null", lambda d: d["couplings"][0].update(psi=None), "couplings[0].psi: must be a finite number, got null"),
+    ("typo key", lambda d: d["oscillators"][0].update(nu=0.3), "oscillators[0].nu: unknown key (allowed: name, "),
     ("duplicate name", lambda d: d["oscillators"][1].update(name="a"),
-     "oscillators[1] 'a': duplicate name"),
-    ("a not positive", lambda d: d["oscillators"][0].update(a=0), "a must be > 0"),
-    ("negative R", lambda d: d["oscillators"][0].update(R=-1), "R must be >= 0"),
-    ("stopped clock", lambda d: d["oscillators"][0].update(eps=-1), "eps must be > -1"),
+     "oscillators[1].name: duplicate name 'a'"),
+    ("a not positive", lambda d: d["oscillators"][0].update(a=0), "oscillators[0].a: must be > 0, got 0"),
+    ("negative R", lambda d: d["oscillators"][0].update(R=-1), "oscillators[0].R: must be >= 0, got -1"),
+    ("stopped clock", lambda d: d["oscillators"][0].update(eps=-1), "oscillators[0].eps: must be > -1"),
     ("self coupling", lambda d: d["couplings"][0].update(j="a"), "the same oscillator"),
     ("twice", lambda d: d["couplings"].append(dict(d["couplings"][0])), "listed twice"),
     ("bad param", lambda d: d["modulations"][0].update(param="a"),
-     "modulations[0]: param must be one of nu_hz, R, X"),
+     "modulations[0].param: must be 'nu_hz', 'R' or 'X', got \"a\""),
     ("empty window", lambda d: d["modulations"][0].update(t1=1), "needs t1 > t0"),
     ("modulated unknown", lambda d: d["modulations"][0].update(oscillator="q"),
      "unknown oscillator 'q'"),
     ("no oscillators", lambda d: d.pop("oscillators"), "oscillators: missing"),
-    ("empty oscillators", lambda d: d.update(oscillators=[]), "the list is empty"),
-    ("couplings not a list", lambda d: d.update(couplings={}), "couplings: expected a list"),
-    ("bad format", lambda d: d.update(format="v2"), "format: expected"),
+    ("empty oscillators", lambda d: d.update(oscillators=[]), "oscillators: must have at least 1 item"),
+    ("couplings not a list", lambda d: d.update(couplings={}), "couplings: must be a list"),
+    ("bad format", lambda d: d.update(format="v2"), "format: must be 'roombots-cpg-network/1', got \"v2\""),
     ("name with comma", lambda d: d["oscillators"][0].update(name="a,b"), "without spaces"),
 ]
 
@@ -106,9 +106,9 @@ def test_bad_files(tmp_path: Path, case: str, change: Callable[[dict[str, Any]],
 
 
 @pytest.mark.parametrize(("content", "message"), [
-    ("{not json", "not valid JSON"), ("[1, 2]", "top level: expected a JSON object"),
+    ("{not json", "line 1: not valid JSON"), ("[1, 2]", "document: must be a mapping"),
     ('{"oscillators": [{"name": "a", "mode": "locked", "nu_hz": NaN, "R": 1, "X": 0, "a": 1}]}',
-     "nu_hz must be finite"),
+     r"oscillators\[0\].nu_hz: must be a finite number, got NaN"),
 ])
 def test_bad_json(tmp_path: Path, content: str, message: str) -> None:
     with pytest.raises(GaitError, match=message):
@@ -116,5 +116,5 @@ def test_bad_json(tmp_path: Path, content: str, message: str) -> None:
 
 
 def test_missing_file(tmp_path: Path) -> None:
-    with pytest.raises(GaitError, match="cannot read"):
+    with pytest.raises(GaitError, match="nope.json: file: no such file"):
         load_network(tmp_path / "nope.json")

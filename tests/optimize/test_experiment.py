@@ -15,6 +15,7 @@ from roombots.errors import RoombotsError
 from roombots.optimize.runs.experiment import Experiment, RunSpec, best_gait_file
 from roombots.optimize.runs.store import DONE, ExperimentStore
 from roombots.paper.demo.hybrid_per import demo_hybrid_per
+from roombots.paper.demo.profiles import QUICK
 from roombots.robot.loader import load_robot
 from roombots.sim.engine import GaitEngine
 
@@ -98,6 +99,6 @@ def test_cli_bad_inputs_raise_user_errors(tmp_path: Path, extra: list[str]) -> N
 
 
 def test_demo_writes_best_gait(tmp_path: Path) -> None:
-    doc = demo_hybrid_per(tmp_path, quick=True)
+    doc = demo_hybrid_per(tmp_path, QUICK)
     gait = json.loads(Path(doc["gait_file"]).read_text())
     assert gait["robot"] == "PER" and gait["result"]["fitness"] == doc["best_speed_m_s"]

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 import roombots.cli.optimize_cmd  # noqa: F401  (registers the command)
 from roombots.cli.apps import app
 from roombots.optimize.runs.store import ExperimentStore
-from roombots.paper.fig10 import Fig10Options, run_seed
+from roombots.paper.figure10 import Fig10Options, run_seed
 
 ARGS = ["reproduce", "fig10", "--robots", "PER,SRZ", "--modes", "oscillation,hybrid", "--runs", "2",
         "--particles", "4", "--iterations", "2", "--duration", "0.6"]

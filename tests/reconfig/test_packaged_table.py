@@ -20,7 +20,7 @@ def test_packaged_table_matches_geometry_and_is_complete(tmp_path: Path) -> None
     table = _packaged(tmp_path)
     assert table.packaged_path.exists(), (
         f"{table.packaged_path.name} missing: the geometry changed; run `roombots reconfig clouds build "
-        "--cache-dir src/roombots/reconfig/data` and remove the old file")
+        "--cache-dir src/roombots/reconfig/grid/data` and remove the old file")
     for kind in MetamoduleType:
         assert all(table.has(key) for key in all_local_keys(kind)), kind
 

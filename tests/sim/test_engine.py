@@ -138,7 +138,8 @@ def test_gait_file_round_trip_reproduces_fitness_exactly(tmp_path):
 
 BAD_GAITS = {
     "unknown joint": (lambda d: d["modes"].__setitem__("Z/M9", "locked"), "unknown joint"),
-    "wrong mode": (lambda d: d["modes"].__setitem__("A/M0", "spin"), "unknown mode"),
+    "wrong mode": (lambda d: d["modes"].__setitem__("A/M0", "spin"),
+                   "modes.A/M0: must be 'oscillation', 'rotation' or 'locked', got \"spin\""),
     "missing parameter": (lambda d: d["psi"].pop("A/M0|A/M1"), "missing phase lag"),
     "not a number": (lambda d: d["psi"].__setitem__("A/M0|A/M1", "x"), "finite number"),
 }

@@ -16,6 +16,7 @@ gait_app = typer.Typer(help="Gaits: evaluate, random search, optimize, video.", 
 bench_app = typer.Typer(help="Benchmarks (ratios measured side by side).", no_args_is_help=True)
 reproduce_app = typer.Typer(help="Reproduce the paper's figures and tables.", no_args_is_help=True)
 reconfig_app = typer.Typer(help="Distributed reconfiguration on the structured grid.", no_args_is_help=True)
+furniture_app = typer.Typer(help="Furniture from any shape: goal files, planner, assembly.", no_args_is_help=True)
 
 app.add_typer(robot_app, name="robot")
 app.add_typer(metamodule_app, name="metamodule")
@@ -24,3 +25,4 @@ app.add_typer(gait_app, name="gait")
 app.add_typer(bench_app, name="bench")
 app.add_typer(reproduce_app, name="reproduce")
 app.add_typer(reconfig_app, name="reconfig")
+app.add_typer(furniture_app, name="furniture")

@@ -1,87 +1,13 @@
-"""``roombots bench eval``: the engine's evaluations per second against plain MuJoCo's.
-
-Both sides run on the very same compiled model (``engine.robot.model``), with the same steps per
-evaluation and the same threads. The engine's side is :meth:`GaitEngine.evaluate` on random gaits
-(CPG, slew limit, rollout, analysis); plain MuJoCo's is one ``mujoco.rollout`` of the same batch
-with the controls computed beforehand (no Python per step). The two alternate ``repeats``
-times (in ABBA order) and the reported ratio is the median of the per-pair wall-clock ratios;
-``cpu_ratio`` is the same in process CPU time (all threads), which other load on the machine
-hardly moves: it tells the engine's own overhead.
-"""
+"""``roombots bench eval``: the engine's evaluations per second against plain MuJoCo's
+(the measurement is :func:`roombots.paper.bench_eval.measure_eval`)."""
 
 from __future__ import annotations
-
-import statistics
-import time
-from collections.abc import Callable
-from typing import Any
 
 import typer
 
 from roombots.cli.apps import bench_app
-from roombots.cli.common import emit_json, err_console, out_console
-from roombots.errors import RoombotsError
-from roombots.robot.loader import load_robot
-
-
-def measure_eval(robot: str, *, gaits: int = 16, repeats: int = 5, duration_s: float = 4.0,
-                 threads: int = 0, seed: int = 0) -> dict[str, Any]:
-    """Engine and raw MuJoCo evaluations per second, alternating; the median ratio engine/raw."""
-    import mujoco
-    import numpy as np
-    from mujoco import rollout
-
-    from roombots.sim.engine import GaitEngine
-    from roombots.sim.random_gaits import random_gaits
-    from roombots.sim.settings import EvaluationSettings
-
-    if gaits < 1 or repeats < 1 or not duration_s > 0 or threads < 0:
-        raise RoombotsError(f"bench eval: need --gaits >= 1, --repeats >= 1, --duration > 0, --threads >= 0; "
-                            f"got {gaits}, {repeats}, {duration_s}, {threads}")
-    desc = load_robot(robot)
-    settings = EvaluationSettings(duration_s=duration_s, settle_s=min(2.0, duration_s / 2))
-    engine = GaitEngine.build(desc, settings, threads=threads or None, chunk=max(32, gaits))
-    batch = random_gaits(engine.controller, gaits, seed)
-    m = engine.robot.model
-    controls = np.ascontiguousarray(engine.controller.controls(batch))
-    init = np.tile(engine.initial_state(), (gaits, 1))
-    pool = rollout.Rollout(nthread=engine.threads)
-    datas = [mujoco.MjData(m) for _ in range(engine.threads)]
-
-    def timed(run: Callable[[], None]) -> tuple[float, float]:
-        """Evaluations per second of ``run()`` in wall-clock time and in CPU time (all threads)."""
-        t0, c0 = time.perf_counter(), time.process_time()
-        run()
-        return gaits / (time.perf_counter() - t0), gaits / max(time.process_time() - c0, 1e-9)
-
-    def run_engine() -> None:
-        engine.evaluate(batch)
-
-    def run_raw() -> None:
-        pool.rollout(m, datas, init, controls)
-
-    try:
-        run_engine()  # warm-up: thread pools, caches
-        run_raw()
-        eng, raw = [], []
-        for k in range(repeats):  # pairs in alternating order (ABBA...), so that a trend in load cancels
-            if k % 2 == 0:
-                eng.append(timed(run_engine))
-                raw.append(timed(run_raw))
-            else:
-                raw.append(timed(run_raw))
-                eng.append(timed(run_engine))
-    finally:
-        pool.close()
-        engine.close()
-    ratios = [e[0] / r[0] for e, r in zip(eng, raw, strict=True)]
-    cpu_ratios = [e[1] / r[1] for e, r in zip(eng, raw, strict=True)]
-    return {"robot": desc.name, "engine_evals_per_s": statistics.median(e[0] for e in eng),
-            "raw_evals_per_s": statistics.median(r[0] for r in raw), "ratio": statistics.median(ratios),
-            "ratios": ratios, "cpu_ratio": statistics.median(cpu_ratios), "cpu_ratios": cpu_ratios,
-            "threads": engine.threads, "gaits": gaits, "repeats": repeats,
-            "steps_per_eval": settings.steps, "timestep": settings.timestep_s,
-            "model_sha256": engine.robot.sha256}
+from roombots.cli.common import emit, err_console
+from roombots.paper.bench_eval import measure_eval
 
 
 @bench_app.command("eval")
@@ -94,11 +20,7 @@ def bench_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in 
     """Evaluations per second of the gait engine against plain MuJoCo rollouts on the same model."""
     with err_console.status(f"benchmarking {robot}: {repeats} x ({gaits} engine + {gaits} raw evaluations)"):
         doc = measure_eval(robot, gaits=gaits, repeats=repeats, duration_s=duration, threads=threads)
-    if json_out:
-        emit_json(doc)
-        return
-    out_console.print(f"{doc['robot']}: engine {doc['engine_evals_per_s']:.2f} evals/s, raw MuJoCo "
-                      f"{doc['raw_evals_per_s']:.2f} evals/s, ratio {doc['ratio']:.3f} (median of {repeats}; CPU-time "
-                      f"ratio {doc['cpu_ratio']:.3f}; "
-                      f"{doc['threads']} threads, {doc['steps_per_eval']} steps of {doc['timestep']} s)",
-                      highlight=False)
+    emit(doc, f"{doc['robot']}: engine {doc['engine_evals_per_s']:.2f} evals/s, raw MuJoCo "
+              f"{doc['raw_evals_per_s']:.2f} evals/s, ratio {doc['ratio']:.3f} (median of {repeats}; CPU-time "
+              f"ratio {doc['cpu_ratio']:.3f}; {doc['threads']} threads, {doc['steps_per_eval']} steps of "
+              f"{doc['timestep']} s)", as_json=json_out)

@@ -7,10 +7,9 @@ from pathlib import Path
 import typer
 
 from roombots.cli.apps import gait_app
-from roombots.cli.common import emit_json, err_console, out_console
-from roombots.errors import GaitError, RoombotsError
+from roombots.cli.common import emit, err_console, gait_for_robot
+from roombots.errors import RoombotsError
 from roombots.robot.loader import load_robot
-from roombots.sim.gait import load_gait
 
 
 @gait_app.command("eval")
@@ -19,28 +18,17 @@ def gait_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in n
               threads: int = typer.Option(0, help="MuJoCo threads (0: one per core)."),
               json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """Fitness, status and distance of one gait, under the evaluation settings in its file."""
-    import mujoco
-
     from roombots.sim.engine import GaitEngine
 
-    desc = load_robot(robot)
-    gf = load_gait(gait)
-    if gf.gait.robot != desc.name:
-        raise GaitError(f"{gait}: robot: the gait is for {gf.gait.robot!r}, not {desc.name!r}")
-    if gf.settings.mujoco_version != mujoco.__version__:
-        err_console.print(f"warning: gait evaluated with MuJoCo {gf.settings.mujoco_version}, "
-                          f"this is {mujoco.__version__}")
+    desc, gf = gait_for_robot(robot, gait)
     engine = GaitEngine.build(desc, gf.settings, threads=threads or None)
     engine.controller.check(gf.gait, source=str(gait))
     result = engine.evaluate([gf.gait])[0]
     engine.close()
     doc = {"robot": desc.name, "fitness": result.fitness, "status": result.status,
            "distance_m": result.distance_m, "speed_cm_s": 100 * result.fitness}
-    if json_out:
-        emit_json(doc)
-    else:
-        out_console.print(f"{desc.name}: fitness {result.fitness:.4f} m/s ({100 * result.fitness:.1f} cm/s), "
-                          f"status {result.status}, distance {result.distance_m:.3f} m", highlight=False)
+    emit(doc, f"{desc.name}: fitness {result.fitness:.4f} m/s ({100 * result.fitness:.1f} cm/s), "
+              f"status {result.status}, distance {result.distance_m:.3f} m", as_json=json_out)
 
 
 @gait_app.command("random")
@@ -71,11 +59,8 @@ def gait_random(robot: str = typer.Argument(..., metavar="ROBOT"),
     k = max(range(n), key=lambda i: res[i].fitness)
     if best is not None:
         GaitFile(gait=gaits[k], settings=settings, result=res[k].to_json()).save(best)
-    if json_out:
-        emit_json({"robot": desc.name, "seed": seed, "fitness": [r.fitness for r in res],
-                   "status": [r.status for r in res], "best_index": k})
-        return
-    out_console.print(f"{desc.name}: best {100 * res[k].fitness:.1f} cm/s (gait {k}); "
-                      f"{sum(r.status != 'ok' for r in res)} of {n} zeroed "
-                      f"({', '.join(sorted({r.status for r in res if r.status != 'ok'})) or 'none'})",
-                      highlight=False)
+    doc = {"robot": desc.name, "seed": seed, "fitness": [r.fitness for r in res],
+           "status": [r.status for r in res], "best_index": k}
+    emit(doc, f"{desc.name}: best {100 * res[k].fitness:.1f} cm/s (gait {k}); "
+              f"{sum(r.status != 'ok' for r in res)} of {n} zeroed "
+              f"({', '.join(sorted({r.status for r in res if r.status != 'ok'})) or 'none'})", as_json=json_out)

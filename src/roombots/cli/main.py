@@ -3,13 +3,10 @@
 from __future__ import annotations
 
 import importlib
-import os
 import sys
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported anywhere
-
-from roombots.cli.apps import app  # noqa: E402
-from roombots.errors import RoombotsError  # noqa: E402
+from roombots.cli.apps import app
+from roombots.errors import RoombotsError
 
 # Command modules register their commands on the apps of ``roombots.cli.apps``.
 COMMAND_MODULES = (
@@ -20,7 +17,9 @@ COMMAND_MODULES = (
     "roombots.cli.bench_cmd",
     "roombots.cli.optimize_cmd",
     "roombots.cli.reconfig_cmd",
+    "roombots.cli.furniture_cmd",
     "roombots.cli.demo_cmd",
+    "roombots.cli.studio_cmd",
 )
 
 

@@ -10,9 +10,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from roombots.cli.apps import gait_app, reproduce_app
-from roombots.cli.common import emit_json, err_console
+from roombots.cli.common import emit, err_console
 from roombots.errors import RoombotsError
-from roombots.optimize.hybrid.schedule import ScheduleOptions, schedule_curves
 
 if TYPE_CHECKING:
     from roombots.optimize.runs.experiment import IterationReport
@@ -30,44 +29,10 @@ def fig9_command(
 ) -> None:
     """Plot P_e (exploration), P_l (local) and P_g (global) over the iterations of a run,
     with the default schedule of the hybrid optimizer (docs/optimize.md)."""
-    if iterations < 2:
-        raise RoombotsError(f"--iterations: need at least 2 iterations, got {iterations}")
-    options = ScheduleOptions()
-    pe, pl, pg = schedule_curves(iterations, options)
-    try:
-        draw_fig9(pe, pl, pg, out)
-    except OSError as exc:
-        raise RoombotsError(f"{out}: cannot write the image: {exc.strerror}") from exc
-    if as_json:
-        emit_json({"out": str(out), "iterations": iterations, "P_e": pe, "P_l": pl, "P_g": pg})
-    else:
-        typer.echo(f"wrote {out}")
+    from roombots.paper.figure9 import reproduce_figure9
 
-
-def draw_fig9(pe: list[float], pl: list[float], pg: list[float], out: Path) -> None:
-    """One panel: the three probabilities and their sum against the iteration."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    t = list(range(len(pe)))
-    total = [a + b + c for a, b, c in zip(pe, pl, pg, strict=True)]
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(t, pe, lw=1.8, label="P_e exploration (sigmoid)")
-    ax.plot(t, pl, lw=1.8, label="P_l local best (gaussian)")
-    ax.plot(t, pg, lw=1.8, label="P_g global best (sigmoid)")
-    ax.plot(t, total, lw=1.0, ls="--", color="0.4", label="P_e + P_l + P_g")
-    ax.set_xlabel("iteration")
-    ax.set_ylabel("probability per joint and iteration")
-    ax.set_xlim(0, len(pe) - 1)
-    ax.set_ylim(0, max(max(total) * 1.4, 0.05))
-    ax.legend(loc="upper right", fontsize=8)
-    ax.grid(alpha=0.3)
-    ax.set_title("Mutation probabilities of the hybrid optimizer (paper Fig. 9)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
+    doc = reproduce_figure9(out, iterations=iterations)
+    emit(doc, f"wrote {out}", as_json=as_json)
 
 
 # -- gait optimize / best / export, reproduce fig10 (experiment store) ---------------------
@@ -130,7 +95,7 @@ def optimize_command(
         target = run_id if run_id is not None else store.latest_run()
         if resume and target is not None:
             experiment = Experiment.resume(store, target, spec, scheduler=scheduler or None,
-                                           threads=threads or None)
+                                              threads=threads or None)
         else:
             experiment = Experiment.create(store, spec, scheduler=scheduler or None, threads=threads or None)
         with experiment, Progress(*_progress_columns(), console=err_console, transient=as_json) as progress:
@@ -143,11 +108,8 @@ def optimize_command(
 
             experiment.run(on_iteration=update)
             summary = run_summary(store, experiment)
-    if as_json:
-        emit_json(summary)
-    else:
-        typer.echo(f"run {summary['run_id']}: {summary['evaluations']} evaluations, best "
-                   f"{100 * (summary['best_speed_m_s'] or 0.0):.2f} cm/s ({db})")
+    emit(summary, f"run {summary['run_id']}: {summary['evaluations']} evaluations, best "
+                  f"{100 * (summary['best_speed_m_s'] or 0.0):.2f} cm/s ({db})", as_json=as_json)
 
 
 @gait_app.command("best")
@@ -172,11 +134,8 @@ def best_command(
         raise RoombotsError(f"{out}: cannot write the gait file: {exc.strerror}") from exc
     doc = {"run_id": target, "out": str(out), "fitness": best.fitness, "iteration": best.iteration,
            "particle": best.particle}
-    if as_json:
-        emit_json(doc)
-    else:
-        typer.echo(f"run {target}: best {100 * best.fitness:.2f} cm/s (iteration {best.iteration}, "
-                   f"particle {best.particle}) -> {out}")
+    emit(doc, f"run {target}: best {100 * best.fitness:.2f} cm/s (iteration {best.iteration}, "
+              f"particle {best.particle}) -> {out}", as_json=as_json)
 
 
 @gait_app.command("export")
@@ -192,10 +151,7 @@ def export_command(
 
     with ExperimentStore.open(db, create=False) as store:
         rows = export_evaluations(store, out, run_ids=run_id or None)
-    if as_json:
-        emit_json({"out": str(out), "rows": rows})
-    else:
-        typer.echo(f"wrote {rows} evaluations to {out}")
+    emit({"out": str(out), "rows": rows}, f"wrote {rows} evaluations to {out}", as_json=as_json)
 
 
 @reproduce_app.command("fig10")
@@ -218,35 +174,23 @@ def fig10_command(
     """Best speed per robot and optimisation mode over repeated runs (paper Fig. 10)."""
     from rich.progress import Progress
 
-    from roombots.optimize.runs.store import ExperimentStore
-    from roombots.paper.fig10 import Fig10Options, draw_fig10, fig10_document, run_fig10, write_summary
+    from roombots.paper.figure10 import Fig10Options, reproduce_figure10
 
-    options = Fig10Options(robots=_names(robots, "--robots"), modes=_names(modes, "--modes"), runs=runs,
-                           particles=particles, iterations=iterations, duration_s=duration, seed=seed)
-    with ExperimentStore.open(db) as store, Progress(*_progress_columns(), console=err_console,
-                                                     transient=as_json) as progress:
-        total = len(options.specs()) * iterations
-        task = progress.add_task("fig10", total=total, info="")
+    options = Fig10Options(robots=_names(robots), modes=_names(modes), runs=runs, particles=particles,
+                           iterations=iterations, duration_s=duration, seed=seed)
+    with Progress(*_progress_columns(), console=err_console, transient=as_json) as progress:
+        task = progress.add_task("fig10", total=options.total_iterations, info="")
 
         def update(label: str, done: int, report: IterationReport | None) -> None:
             progress.update(task, completed=done, description=f"fig10 {label}",
                             info=_info(report) if report is not None else "")
 
-        new = run_fig10(store, options, on_progress=update, scheduler=scheduler or None, threads=threads or None)
-        rows = fig10_document(store, options)
-    try:
-        draw_fig10(rows, out)
-        paths = write_summary(rows, out, new_evaluations=new)
-    except OSError as exc:
-        raise RoombotsError(f"{out}: cannot write the figure or its summary: {exc.strerror}") from exc
-    if as_json:
-        emit_json(rows | {"out": str(out), "csv": str(paths[0]), "json": str(paths[1]), "new_evaluations": new})
-    else:
-        typer.echo(f"wrote {out}, {paths[0]}, {paths[1]} ({new} new evaluations)")
+        doc = reproduce_figure10(db, out, options, on_progress=update, scheduler=scheduler or None,
+                                 threads=threads or None)
+    emit(doc, f"wrote {doc['out']}, {doc['csv']}, {doc['json']} ({doc['new_evaluations']} new evaluations)",
+         as_json=as_json)
 
 
-def _names(text: str, option: str) -> tuple[str, ...]:
-    names = tuple(n.strip() for n in text.split(",") if n.strip())
-    if not names:
-        raise RoombotsError(f"{option}: give at least one name")
-    return names
+def _names(text: str) -> tuple[str, ...]:
+    """Comma-separated names, blanks dropped."""
+    return tuple(n.strip() for n in text.split(",") if n.strip())

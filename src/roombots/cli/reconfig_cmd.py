@@ -3,50 +3,31 @@
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
-from rich.console import Console
 
 from roombots.cli.apps import bench_app, reconfig_app, reproduce_app
-from roombots.errors import RoombotsError
+from roombots.cli.common import err_console
 
 clouds_app = typer.Typer(help="Collision-cloud look-up table (built once, cached on disk).",
                          no_args_is_help=True)
 reconfig_app.add_typer(clouds_app, name="clouds")
 
-err = Console(stderr=True)
+err = err_console
 
 CacheDir = Annotated[Path | None, typer.Option("--cache-dir", help="Cloud cache folder "
                                                "(default $ROOMBOTS_CACHE_DIR or ~/.cache/roombots).")]
+CoordinationOpt = Annotated[str, typer.Option(help="none (the paper's controllers) or reserve (a move "
+                                                "waits for the grants of every metamodule in range).")]
+MessageLoss = Annotated[float, typer.Option(help="Probability that a message copy is lost.")]
 
 
-def _kind(name: str) -> Any:
-    from roombots.robot.metamodule import MetamoduleType
-
-    try:
-        return MetamoduleType.parse(name)
-    except ValueError as exc:
-        raise RoombotsError(f"--type: {exc}") from None
-
-
-def _tables(cache_dir: Path | None) -> Any:
-    from roombots.reconfig.grid.cloud_cache import CloudTable
-    from roombots.reconfig.planning.planner import Tables
-
-    return Tables(CloudTable(cache_dir=cache_dir))
-
-
-def _save(tables: Any) -> None:
-    if tables.clouds.dirty:
-        try:
-            tables.clouds.save()
-        except OSError as exc:  # a read-only cache is not an error of the run
-            err.print(f"[yellow]cloud cache not saved: {exc}[/yellow]")
+def _warn(text: str) -> None:
+    err.print(f"[yellow]{text}[/yellow]")
 
 
 @reconfig_app.command("run")
@@ -60,40 +41,25 @@ def run_cmd(
     trace: Annotated[Path | None, typer.Option(help="Write the JSON-lines trace here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     check: Annotated[bool, typer.Option(help="Check that every seed is reachable first.")] = True,
+    coordination: CoordinationOpt = "reserve",
+    message_loss: MessageLoss = 0.0,
+    message_delay: Annotated[float, typer.Option(help="Each message arrives up to this late, s.")] = 0.0,
+    drift: Annotated[float, typer.Option(help="Clock rates drawn in 1 +- this.")] = 0.1,
+    fail_metamodule: Annotated[int | None, typer.Option(help="Id of a metamodule that stops for ever.")] = None,
+    fail_at: Annotated[float | None, typer.Option(help="Simulated time of that failure, s.")] = None,
     cache_dir: CacheDir = None,
 ) -> None:
     """Run one reconfiguration; exit 0 whatever the outcome, 2 on bad input."""
-    from roombots.paper.table1 import INITIAL_SHIFTS
-    from roombots.reconfig.agent.forcefield import Strategy
-    from roombots.reconfig.planning.recipe import load_recipe
-    from roombots.reconfig.planning.recipe_check import validate
-    from roombots.reconfig.run.simulation import RunConfig, run
-    from roombots.reconfig.run.trace import TraceWriter
+    from roombots.paper.reconfig_run import ReconfigRunOptions, parse_kind, parse_strategy, run_reconfiguration
+    from roombots.reconfig.run.faults import parse_faults
 
-    t = _kind(kind)
-    try:
-        strat = Strategy(strategy.lower())
-    except ValueError:
-        raise RoombotsError(f"--strategy: unknown strategy {strategy!r} (greedy, slope, step)") from None
-    if not 1 <= initial <= len(INITIAL_SHIFTS):
-        raise RoombotsError(f"--initial: expected 1..{len(INITIAL_SHIFTS)}, got {initial}")
-    if metamodules is not None and metamodules < 1:
-        raise RoombotsError(f"--metamodules: expected a positive number, got {metamodules}")
-    r = load_recipe(recipe)
-    tables = _tables(cache_dir)
-    validate(r, t, tables if check else None)
-    writer = TraceWriter(trace) if trace else None
-    result = run(RunConfig(recipe=r, kind=t, strategy=strat, seed=seed, metamodules=metamodules,
-                           shift=INITIAL_SHIFTS[initial - 1]), tables, writer)
-    _save(tables)
-    doc = {"recipe": r.name, "type": t.name, "strategy": strat.value, "seed": seed, **result.to_json()}
-    if as_json:
-        print(json.dumps(doc))
-        return
-    outcome = "assembled" if result.success else f"dead-lock ({result.reason})"
-    print(f"{r.name} {t.name} {strat.value} seed {seed}: {outcome}; {result.moves} moves "
-          f"({result.average_moves:.1f} per metamodule), {result.collisions} collisions, "
-          f"{result.sim_time_s:.0f} s simulated")
+    mode, faults = parse_faults(coordination=coordination, message_loss=message_loss, delay_s=message_delay,
+                                drift=drift, fail_metamodule=fail_metamodule, fail_at_s=fail_at)
+    options = ReconfigRunOptions(recipe=recipe, kind=parse_kind(kind), strategy=parse_strategy(strategy), seed=seed,
+                                 metamodules=metamodules, initial=initial, check=check,
+                                 coordination=mode, faults=faults, drift=drift)
+    doc, line = run_reconfiguration(options, cache_dir=cache_dir, trace=trace, log=_warn)
+    print(json.dumps(doc) if as_json else line)
 
 
 @clouds_app.command("build")
@@ -105,10 +71,11 @@ def clouds_build(
     """Compute every local sweep of the chosen types and write the cache file."""
     from rich.progress import Progress
 
+    from roombots.paper.reconfig_run import parse_kind
     from roombots.reconfig.grid.cloud_cache import CloudTable, build
     from roombots.robot.metamodule import MetamoduleType
 
-    types = [_kind(k) for k in kinds] if kinds else list(MetamoduleType)
+    types = [parse_kind(k) for k in kinds] if kinds else list(MetamoduleType)
     table = CloudTable(cache_dir=cache_dir)
     with Progress(console=err) as bar:
         task = bar.add_task("sweeping clouds", total=None)
@@ -129,59 +96,15 @@ def clouds_show(
     cache_dir: CacheDir = None,
 ) -> None:
     """Show the cache (file, version, hash, entries) or one transition's cloud."""
-    from roombots.reconfig.grid.cloud_cache import FORMAT_VERSION, CloudTable
+    from roombots.paper.reconfig_run import cloud_report
+    from roombots.reconfig.grid.cloud_cache import CloudTable
 
-    table = CloudTable(cache_dir=cache_dir)
-    doc: dict[str, Any] = {"file": str(table.path), "exists": table.path.exists(),
-                           "format_version": FORMAT_VERSION, "geometry_hash": table.hash,
-                           "entries": len(table), "complete_per_type": 1295}
-    if kind or start or end:
-        if not (kind and start and end):
-            raise RoombotsError("clouds show: --type, --from and --to go together")
-        doc["transition"] = _transition(table, _kind(kind), start, end, order)
-        _save_quietly(table)
+    doc = cloud_report(CloudTable(cache_dir=cache_dir), kind=kind, start=start, end=end, order=order)
     if as_json:
         print(json.dumps(doc))
         return
     for key, value in doc.items():
         print(f"{key}: {value}")
-
-
-def _steps(text: str, option: str) -> Any:
-    from roombots.robot.metamodule import LatticeConfiguration
-
-    try:
-        steps = tuple(int(v) for v in text.split(","))
-    except ValueError:
-        raise RoombotsError(f"{option}: expected six integers a0,a1,a2,b0,b1,b2, got {text!r}") from None
-    ok = len(steps) == 6 and all(steps[j] in ((-1, 0, 1) if j % 3 != 1 else (0, 1, 2, 3))
-                                 for j in range(len(steps)))
-    if not ok:
-        raise RoombotsError(f"{option}: outer joints take -1, 0, 1 and center joints 0..3, got {text!r}")
-    return LatticeConfiguration(steps)  # type: ignore[arg-type]
-
-
-def _transition(table: Any, kind: Any, start: str, end: str, order: str | None) -> dict[str, Any]:
-    from roombots.reconfig.grid.motion import moving_joints
-    from roombots.reconfig.grid.orders import find_order
-
-    a, b = _steps(start, "--from"), _steps(end, "--to")
-    if order:
-        chosen = tuple(int(v) for v in order.split(","))
-        if sorted(chosen) != sorted(moving_joints(a, b)):
-            raise RoombotsError(f"--order: must list the joints that turn: {list(moving_joints(a, b))}")
-    else:
-        found = find_order(table, kind, a, b, lambda sub: any(c[0] < 0 for c in sub.cells))
-        chosen = found[0] if found else tuple(moving_joints(a, b))
-    cloud = table.transition(kind, a, b, chosen)
-    return {"type": kind.name, "from": list(a.steps), "to": list(b.steps), "order": list(chosen),
-            "self_collision": cloud.self_collision, "cells": sorted(list(c) for c in cloud.cells)}
-
-
-def _save_quietly(table: Any) -> None:
-    if table.dirty:
-        with contextlib.suppress(OSError):
-            table.save()
 
 
 @reconfig_app.command("animate")
@@ -194,10 +117,6 @@ def animate_cmd(
     """Render a 3D animation of a run from its trace."""
     from roombots.viz.reconfig_animation import animate
 
-    if not trace.exists():
-        raise RoombotsError(f"trace {trace}: file: no such file")
-    if out.suffix.lower() not in (".mp4", ".gif"):
-        raise RoombotsError(f"--out {out}: expected a .mp4 or .gif file")
     path = animate(trace, out, fps=fps, frames=frames)
     err.print(f"wrote {path}")
 
@@ -207,25 +126,26 @@ def table1_cmd(
     out: Annotated[Path | None, typer.Option("-o", "--out", help="Write the Markdown table here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     workers: Annotated[int, typer.Option(help="Processes.")] = max(1, min(2, os.cpu_count() or 1)),
+    coordination: CoordinationOpt = "reserve",
+    message_loss: MessageLoss = 0.0,
     cache_dir: CacheDir = None,
 ) -> None:
     """Run the 36 cube experiments of Table 1 and print them beside the paper's."""
     from rich.progress import Progress
 
-    from roombots.paper.table1 import run_table1, table1_markdown, totals
-    from roombots.reconfig.grid.cloud_cache import CloudTable, build
-    from roombots.robot.metamodule import MetamoduleType
+    from roombots.paper.table1 import reproduce_table1, table1_markdown, totals
+    from roombots.reconfig.run.faults import parse_faults
 
-    table = CloudTable(cache_dir=cache_dir)
+    mode, faults = parse_faults(coordination=coordination, message_loss=message_loss, delay_s=0.0, drift=0.1,
+                                fail_metamodule=None, fail_at_s=None)
+
     with Progress(console=err) as bar:
-        task = bar.add_task("cloud table", total=None)
-        build(table, list(MetamoduleType), workers=workers,
-              progress=lambda d, n: bar.update(task, completed=d, total=n))
-        if table.dirty:
-            table.save()
-        task2 = bar.add_task("experiments", total=36)
-        records = run_table1(workers=workers, cache_dir=str(table.cache_dir),
-                             progress=lambda d, n: bar.update(task2, completed=d, total=n))
+        clouds = bar.add_task("cloud table", total=None)
+        runs = bar.add_task("experiments", total=36)
+        records = reproduce_table1(workers=workers, cache_dir=cache_dir,
+                                   on_clouds=lambda d, n: bar.update(clouds, completed=d, total=n),
+                                   on_experiments=lambda d, n: bar.update(runs, completed=d, total=n),
+                                   coordination=mode, faults=faults)
     md = table1_markdown(records)
     if out:
         out.write_text(md)
@@ -241,11 +161,11 @@ def fig6_cmd(
     cache_dir: CacheDir = None,
 ) -> None:
     """Foot traces and V_f quivers of 4 metamodules: greedy SRS beside slope SRZ."""
-    from roombots.paper.figure6 import figure6
+    from roombots.paper.figure6 import reproduce_figure6
+    from roombots.paper.reconfig_run import cloud_tables
 
-    tables = _tables(cache_dir)
-    path = figure6(out, tables)
-    _save(tables)
+    with cloud_tables(cache_dir, log=_warn) as tables:
+        path = reproduce_figure6(out, tables)
     err.print(f"wrote {path}")
 
 
@@ -253,15 +173,18 @@ def fig6_cmd(
 def bench_cmd(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
     sizes: Annotated[str, typer.Option(help="Metamodule counts, comma separated.")] = "4,16,64",
+    coordination: CoordinationOpt = "reserve",
     cache_dir: CacheDir = None,
 ) -> None:
     """Wall time per simulated move for 4, 16 and 64 metamodules."""
-    from roombots.paper.bench_reconfig import bench
+    from roombots.paper.bench_reconfig import bench, parse_counts
+    from roombots.paper.reconfig_run import cloud_tables
+    from roombots.reconfig.agent.coordination import parse_coordination
 
-    counts = [int(v) for v in sizes.split(",") if v.strip()]
-    tables = _tables(cache_dir)
-    rows = bench(tables, counts)
-    _save(tables)
+    counts = parse_counts(sizes)
+    mode = parse_coordination(coordination)
+    with cloud_tables(cache_dir, log=_warn) as tables:
+        rows = bench(tables, counts, coordination=mode)
     if as_json:
         print(json.dumps({"benchmark": "reconfig", "rows": rows}))
         return

@@ -7,10 +7,7 @@ from pathlib import Path
 import typer
 
 from roombots.cli.apps import gait_app
-from roombots.cli.common import emit_json, err_console, out_console
-from roombots.errors import GaitError
-from roombots.robot.loader import load_robot
-from roombots.sim.gait import load_gait
+from roombots.cli.common import emit, err_console, gait_for_robot
 
 
 @gait_app.command("video")
@@ -23,32 +20,19 @@ def gait_video(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in 
                height: int = typer.Option(480, "--height", help="Frame height (pixels, even)."),
                json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """Re-simulate a gait (the settings in its file), render it following the robot, write mp4."""
-    import mujoco
-
     from roombots.sim.engine import GaitEngine
-    from roombots.viz.video import VideoOptions, record_gait, strip, write_mp4, write_png
+    from roombots.viz.video import VideoOptions, write_gait_video
 
     options = VideoOptions(fps=fps, width=width, height=height)
-    desc = load_robot(robot)
-    gf = load_gait(gait)
-    if gf.gait.robot != desc.name:
-        raise GaitError(f"{gait}: robot: the gait is for {gf.gait.robot!r}, not {desc.name!r}")
-    if gf.settings.mujoco_version != mujoco.__version__:
-        err_console.print(f"warning: gait evaluated with MuJoCo {gf.settings.mujoco_version}, "
-                          f"this is {mujoco.__version__}")
+    desc, gf = gait_for_robot(robot, gait)
     engine = GaitEngine.build(desc, gf.settings, threads=1)
     engine.controller.check(gf.gait, source=str(gait))
     with err_console.status(f"simulating and rendering {desc.name}"):
-        video = record_gait(engine, gf.gait, options)
-    write_mp4(video.frames, output, fps)
-    if frames is not None:
-        write_png(strip(video, options.strip_frames), frames)
+        video = write_gait_video(engine, gf.gait, options, mp4=output, strip_png=frames)
     r = video.result
-    if json_out:
-        emit_json({"robot": desc.name, "fitness": r.fitness, "status": r.status, "distance_m": r.distance_m,
-                   "speed_cm_s": 100 * r.fitness, "video": str(output), "frames": len(video.frames),
-                   "strip": str(frames) if frames is not None else None})
-        return
-    out_console.print(f"{desc.name}: re-simulated fitness {r.fitness:.4f} m/s ({100 * r.fitness:.1f} cm/s), "
-                      f"status {r.status}, distance {r.distance_m:.3f} m; {len(video.frames)} frames -> {output}"
-                      + (f", strip -> {frames}" if frames is not None else ""), highlight=False)
+    doc = {"robot": desc.name, "fitness": r.fitness, "status": r.status, "distance_m": r.distance_m,
+           "speed_cm_s": 100 * r.fitness, "video": str(output), "frames": len(video.frames),
+           "strip": str(frames) if frames is not None else None}
+    emit(doc, f"{desc.name}: re-simulated fitness {r.fitness:.4f} m/s ({100 * r.fitness:.1f} cm/s), "
+              f"status {r.status}, distance {r.distance_m:.3f} m; {len(video.frames)} frames -> {output}"
+              + (f", strip -> {frames}" if frames is not None else ""), as_json=json_out)

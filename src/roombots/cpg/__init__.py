@@ -1,6 +1,8 @@
-"""Central pattern generator: coupled phase oscillators of the paper's eqs. 3-5.
+"""Central pattern generator: coupled phase oscillators of the paper's eqs. 3-5 (docs/cpg.md).
 
-Public API (see docs/cpg.md):
+The model (network, equations, feedback, modulation schedule, topology, network files) and the
+reference integrator live here; the fast fixed-step path that the integrator uses for
+feedback-free networks is :mod:`roombots.cpg.fast`.
 
 - :func:`cpg_topology` -- oscillators and coupling edges from a robot's joint tree
 - :func:`gait_network` -- a batch of gait networks from modes, R, X and one psi per edge
@@ -9,24 +11,17 @@ Public API (see docs/cpg.md):
 - :class:`CpgRunner` -- stepwise controller, ``step(dt, sensors) -> theta``
 - :class:`Sensors`, :class:`Feedback`, :class:`ContactPhaseReset` -- sensory feedback
 - :func:`load_network`, :func:`save_network` -- JSON network files
+
+This face imports its modules directly: they need only numpy and pydantic (numba is imported by
+:mod:`roombots.cpg.fast.jit` only when a kernel is first compiled).
 """
 
+from roombots.cpg.arrays import FloatArray, IntArray
 from roombots.cpg.feedback import ContactPhaseReset, Feedback, NoFeedback, Sensors
-from roombots.cpg.files import (
-    NETWORK_FORMAT,
-    load_network,
-    network_to_json,
-    parse_network,
-    save_network,
-)
-from roombots.cpg.gait_network import (
-    DEFAULT_A,
-    DEFAULT_NU_HZ,
-    DEFAULT_W,
-    gait_network,
-    mode_codes,
-)
+from roombots.cpg.files import NETWORK_FORMAT, load_network, network_to_json, parse_network, save_network
+from roombots.cpg.gait_network import DEFAULT_A, DEFAULT_NU_HZ, DEFAULT_W, gait_network, mode_codes
 from roombots.cpg.integrate import (
+    METHODS,
     CpgState,
     Method,
     Trajectory,
@@ -50,18 +45,21 @@ from roombots.cpg.topology import (
 from roombots.cpg.trajectory_csv import write_trajectory_csv
 
 __all__ = [
-    "DEFAULT_A",
-    "DEFAULT_NU_HZ",
-    "DEFAULT_W",
-    "NETWORK_FORMAT",
     "ContactPhaseReset",
     "CpgRunner",
     "CpgState",
     "CpgTopology",
+    "DEFAULT_A",
+    "DEFAULT_NU_HZ",
+    "DEFAULT_W",
     "Feedback",
+    "FloatArray",
+    "IntArray",
+    "METHODS",
     "Method",
     "Mode",
     "Modulation",
+    "NETWORK_FORMAT",
     "Network",
     "NoFeedback",
     "Sensors",

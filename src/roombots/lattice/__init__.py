@@ -2,10 +2,10 @@
 
 Everything here is exact: cells and translations are integer vectors (units of one cell),
 rotations are integer matrices. Floating point enters only in ``robot.kinematics`` for
-continuous joint angles.
+continuous joint angles. This face imports its (pure Python) modules directly.
 """
 
-from roombots.lattice.cells import CELL_EDGE_M, Cell, add, manhattan, neighbours, to_metres
+from roombots.lattice.cells import CELL_EDGE_M, UNIT_STEPS, Cell, add, manhattan, neighbours, sub, to_metres
 from roombots.lattice.faces import FACE_NAMES, FACE_NORMALS, face_name, face_normal, face_tangent
 from roombots.lattice.rotations import (
     IDENTITY,
@@ -23,6 +23,7 @@ __all__ = [
     "FACE_NORMALS",
     "IDENTITY",
     "ROTATIONS",
+    "UNIT_STEPS",
     "Cell",
     "LatticeTransform",
     "Rotation",
@@ -34,6 +35,7 @@ __all__ = [
     "neighbours",
     "quarter_turn",
     "rotation_index",
+    "sub",
     "third_turn_diagonal",
     "to_metres",
 ]

@@ -10,6 +10,8 @@ from __future__ import annotations
 import time
 from typing import Any
 
+from roombots.errors import RoombotsError
+from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.grid.ports import floor_site
 from roombots.reconfig.grid.world import World
@@ -19,6 +21,17 @@ from roombots.reconfig.run.outcomes import DeadlockRule
 from roombots.reconfig.run.simulation import RunConfig, run
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import Shape
+
+
+def parse_counts(text: str) -> list[int]:
+    """``--sizes``: metamodule counts, comma separated, each at least 1."""
+    try:
+        counts = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise RoombotsError(f"--sizes: expected comma-separated counts such as 4,16,64, got {text!r}") from None
+    if not counts or min(counts) < 1:
+        raise RoombotsError(f"--sizes: expected positive counts, got {text!r}")
+    return counts
 
 
 def bench_recipe(columns: int, rows: int) -> Recipe:
@@ -31,7 +44,8 @@ def bench_recipe(columns: int, rows: int) -> Recipe:
 
 
 def bench(tables: Tables, counts: list[int], sim_time_s: float = 60.0,
-          kind: MetamoduleType = MetamoduleType.SRZ) -> list[dict[str, Any]]:
+          kind: MetamoduleType = MetamoduleType.SRZ,
+          coordination: Coordination = Coordination.NONE) -> list[dict[str, Any]]:
     """One row per metamodule count: moves made, wall time, wall time per move."""
     rows_out = []
     for n in counts:
@@ -40,7 +54,8 @@ def bench(tables: Tables, counts: list[int], sim_time_s: float = 60.0,
         feet = tuple((10 + 6 * (i % columns), 4 * (i // columns)) for i in range(n))
         config = RunConfig(recipe=bench_recipe(columns, rows), kind=kind, strategy=Strategy.SLOPE,
                            seed=0, feet=feet, rule=DeadlockRule(max_time_s=sim_time_s,
-                                                                stall_time_s=sim_time_s + 1))
+                                                                stall_time_s=sim_time_s + 1),
+                           coordination=coordination)
         t0 = time.perf_counter()
         result = run(config, tables)
         wall = time.perf_counter() - t0

@@ -43,7 +43,7 @@ def panel_data(kind: MetamoduleType, strategy: Strategy, tables: Tables) -> dict
     return {"feet": feet, "arrows": arrows, "seeds": seeds, "result": result}
 
 
-def figure6(out: Path, tables: Tables) -> Path:
+def reproduce_figure6(out: Path, tables: Tables) -> Path:
     """Draw both panels into ``out`` (PNG)."""
     import matplotlib
 

@@ -1,4 +1,4 @@
-"""The network of the paper's Fig. 7: three coupled oscillators, two oscillating, one rotating.
+"""The paper's Fig. 7: three coupled oscillators, two oscillating, one rotating; network and drawing.
 
 All three are coupled both ways (w = 2) with consistent lags, start from seeded random phases
 and r = 0, and synchronise within a few seconds. Frequency modulation: every nu goes from
@@ -8,9 +8,14 @@ and r = 0, and synchronise within a few seconds. Frequency modulation: every nu 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from roombots.cpg.files import save_network
+from roombots.cpg.integrate import Trajectory, simulate
 from roombots.cpg.network import Mode, Modulation, Network, make_network
+from roombots.errors import GaitError
 
 NAMES = ("osc1", "osc2", "rot")
 DURATION_S = 50.0
@@ -69,3 +74,59 @@ def figure7_network(*, seed: int = 7) -> Network:
         r0=0.0,
         modulations=modulations,
     )
+
+
+def draw_figure7(network: Network, trajectory: Trajectory, out: Path) -> None:
+    """Three panels: oscillation outputs, rotation output (wrapped to [0, 2 pi)), phase gaps."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = trajectory.t
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True)
+    for ax in axes:
+        for (t0, t1), label in ((FREQUENCY_WINDOW_S, "frequency x2"),
+                                (AMPLITUDE_WINDOW_S, "amplitude x2")):
+            ax.axvspan(t0, t1, color="0.92", zorder=0)
+            if ax is axes[0]:
+                ax.text(0.5 * (t0 + t1), 1.02, label, transform=ax.get_xaxis_transform(),
+                        ha="center", va="bottom", fontsize=8, color="0.35")
+    for name in ("osc1", "osc2"):
+        axes[0].plot(t, trajectory.theta[0, :, network.index(name)], lw=1.0, label=name)
+    axes[0].set_ylabel("theta (rad)\noscillation")
+    axes[0].legend(loc="upper right", fontsize=8, ncols=2)
+    rot = network.index("rot")
+    wrapped = np.mod(trajectory.theta[0, :, rot], 2 * np.pi)
+    wrapped[1:][np.diff(wrapped) < 0] = np.nan  # break the line at each wrap
+    axes[1].plot(t, wrapped, lw=1.0, color="C2", label="rot")
+    axes[1].set_ylabel("theta mod 2 pi (rad)\nrotation")
+    axes[1].set_ylim(0, 2 * np.pi)
+    axes[1].set_yticks([0, np.pi, 2 * np.pi], ["0", "pi", "2 pi"])
+    for k, ((a, b), lag) in enumerate(PSI_RAD.items()):
+        gap = trajectory.phi[0, :, network.index(b)] - trajectory.phi[0, :, network.index(a)]
+        axes[2].plot(t, np.angle(np.exp(1j * gap)), lw=1.0, color=f"C{k + 3}",
+                     label=f"phi_{b} - phi_{a}")
+        axes[2].axhline(np.angle(np.exp(1j * lag)), color=f"C{k + 3}", ls=":", lw=0.8)
+    axes[2].set_ylabel("phase difference\n(rad, wrapped)")
+    axes[2].set_ylim(-np.pi - 0.2, np.pi + 0.2)
+    axes[2].legend(loc="lower right", fontsize=8, ncols=3)
+    axes[2].set_xlabel("time (s)")
+    fig.suptitle("Three coupled oscillators: two oscillating, one rotating (paper Fig. 7)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def reproduce_figure7(out: Path, *, seed: int = 7, network_out: Path | None = None) -> Path:
+    """Integrate the Fig. 7 network for :data:`DURATION_S` at :data:`DT_S` (RK4) and draw it into
+    ``out``; ``network_out`` also gets the network file used. An unwritable file is a user error."""
+    network = figure7_network(seed=seed)
+    trajectory = simulate(network, duration=DURATION_S, dt=DT_S)
+    if network_out is not None:
+        save_network(network, network_out, description=f"paper Fig. 7, seed {seed}")
+    try:
+        draw_figure7(network, trajectory, out)
+    except OSError as exc:
+        raise GaitError(f"{out}: cannot write the image: {exc.strerror}") from exc
+    return out

@@ -11,17 +11,28 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+from roombots.errors import RoombotsError
+from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.planning.planner import Tables
 from roombots.reconfig.planning.recipe import Recipe, load_recipe
+from roombots.reconfig.run.faults import Faults
 from roombots.reconfig.run.simulation import RunConfig, run
 from roombots.reconfig.run.trace import TraceWriter
 from roombots.robot.metamodule import MetamoduleType
 
 INITIAL_SHIFTS: tuple[tuple[int, int], ...] = ((0, 0), (2, 1), (-2, 2))
 """Start-layout shifts (x, y) of the three initial conditions, cells."""
+
+
+def initial_shift(initial: int) -> tuple[int, int]:
+    """Start-layout shift (x, y) of initial condition ``initial`` (1-based, as Table 1 counts), cells."""
+    if not 1 <= initial <= len(INITIAL_SHIFTS):
+        raise RoombotsError(f"--initial: expected 1..{len(INITIAL_SHIFTS)}, got {initial}")
+    return INITIAL_SHIFTS[initial - 1]
 
 TYPES_ORDER = (MetamoduleType.PAR, MetamoduleType.PER, MetamoduleType.SRS, MetamoduleType.SRZ)
 STRATEGIES = (Strategy.GREEDY, Strategy.SLOPE, Strategy.STEP)
@@ -53,32 +64,40 @@ def experiments() -> list[Experiment]:
 
 
 def run_experiment(exp: Experiment, tables: Tables, recipe: Recipe | None = None,
-                   trace: TraceWriter | None = None) -> dict[str, Any]:
-    """Run one experiment; the JSON record of ``reproduce table1``."""
+                   trace: TraceWriter | None = None, *, coordination: Coordination = Coordination.NONE,
+                   faults: Faults = Faults()) -> dict[str, Any]:
+    """Run one experiment (``coordination``: the paper's controllers or the reserve protocol,
+    with ``faults``); the JSON record of ``reproduce table1``."""
     recipe = recipe or load_recipe("cube")
     config = RunConfig(recipe=recipe, kind=exp.kind, strategy=exp.strategy, seed=exp.initial,
-                       shift=INITIAL_SHIFTS[exp.initial])
+                       shift=INITIAL_SHIFTS[exp.initial], coordination=coordination, faults=faults)
     t0 = time.perf_counter()
     result = run(config, tables, trace)
     return {"type": exp.kind.name, "strategy": exp.strategy.value, "initial": exp.initial + 1,
             "wall_s": round(time.perf_counter() - t0, 2), "success": result.success, "deadlock": result.deadlock,
             "collisions": result.collisions, "average_moves": round(result.average_moves, 2),
             "moves_per_metamodule": list(result.moves_per_metamodule),
-            "sim_time_s": round(result.sim_time_s, 1), "reason": result.reason}
+            "sim_time_s": round(result.sim_time_s, 1), "reason": result.reason,
+            **({"protocol": result.protocol} if result.protocol is not None else {})}
 
 
-def _worker(args: tuple[int, str | None]) -> dict[str, Any]:
-    from pathlib import Path
+_TABLES: dict[str | None, Tables] = {}
+"""The look-up tables of a worker process, per cache folder, shared by its experiments."""
 
+
+def _worker(args: tuple[int, str | None, Coordination, Faults]) -> dict[str, Any]:
     from roombots.reconfig.grid.cloud_cache import CloudTable
 
-    index, cache_dir = args
-    tables = Tables(CloudTable(cache_dir=Path(cache_dir) if cache_dir else None))
-    return run_experiment(experiments()[index], tables)
+    index, cache_dir, coordination, faults = args
+    tables = _TABLES.get(cache_dir)
+    if tables is None:  # one per process: the planner's memos hang on it (about 270 MB a fresh copy)
+        tables = _TABLES[cache_dir] = Tables(CloudTable(cache_dir=Path(cache_dir) if cache_dir else None))
+    return run_experiment(experiments()[index], tables, coordination=coordination, faults=faults)
 
 
 def run_table1(workers: int = 2, cache_dir: str | None = None,
-               progress: Callable[[int, int], None] | None = None) -> list[dict[str, Any]]:
+               progress: Callable[[int, int], None] | None = None, *,
+               coordination: Coordination = Coordination.NONE, faults: Faults = Faults()) -> list[dict[str, Any]]:
     """Run all 36 experiments (in ``workers`` processes, grouped by type); paper order."""
     exps = experiments()
     order = list(range(len(exps)))
@@ -88,16 +107,34 @@ def run_table1(workers: int = 2, cache_dir: str | None = None,
 
         with ProcessPoolExecutor(max_workers=workers) as pool:
             for done, (i, rec) in enumerate(zip(order, pool.map(
-                    _worker, [(i, cache_dir) for i in order], chunksize=3), strict=True), 1):
+                    _worker, [(i, cache_dir, coordination, faults) for i in order], chunksize=3),
+                    strict=True), 1):
                 results[i] = rec
                 if progress:
                     progress(done, len(exps))
     else:
         for done, i in enumerate(order, 1):
-            results[i] = _worker((i, cache_dir))
+            results[i] = _worker((i, cache_dir, coordination, faults))
             if progress:
                 progress(done, len(exps))
     return [results[i] for i in order]
+
+
+def reproduce_table1(*, workers: int = 2, cache_dir: Path | None = None,
+                     on_clouds: Callable[[int, int], None] | None = None,
+                     on_experiments: Callable[[int, int], None] | None = None,
+                     coordination: Coordination = Coordination.NONE,
+                     faults: Faults = Faults()) -> list[dict[str, Any]]:
+    """Complete the cloud table of every type (saved to the cache when it grew), then run the 36
+    experiments; ``on_clouds`` and ``on_experiments`` get (done, total) as they progress."""
+    from roombots.reconfig.grid.cloud_cache import CloudTable, build
+
+    table = CloudTable(cache_dir=cache_dir)
+    build(table, list(MetamoduleType), workers=workers, progress=on_clouds)
+    if table.dirty:
+        table.save()
+    return run_table1(workers=workers, cache_dir=str(table.cache_dir), progress=on_experiments,
+                      coordination=coordination, faults=faults)
 
 
 def totals(records: list[dict[str, Any]]) -> dict[str, Any]:

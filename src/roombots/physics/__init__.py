@@ -1,9 +1,36 @@
-"""MuJoCo physics of Roombots robots: model builder, actuators, collisions, rendering.
+"""MuJoCo physics of Roombots robots: the MJCF of any robot description, servos with the
+hardware torque and speed limits, collisions, and offscreen rendering (docs/physics.md).
 
-Offscreen rendering defaults to EGL (``MUJOCO_GL=egl``) when nothing else was chosen; this must
-happen before ``mujoco`` is first imported.
+The ``MUJOCO_GL`` default (EGL) is set once, in :mod:`roombots` itself, before any module can
+import ``mujoco``.
 """
 
-import os
+from typing import TYPE_CHECKING
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+from roombots._lazy import lazy_face
+
+if TYPE_CHECKING:
+    from roombots.physics.mjcf import build_mjcf, build_model
+    from roombots.physics.model import RobotModel, deepest_self_penetration, has_collision
+    from roombots.physics.options import PhysicsOptions
+    from roombots.physics.render import CameraView, FrameRenderer, frames_strip, render_png
+
+__all__ = [
+    "CameraView",
+    "FrameRenderer",
+    "PhysicsOptions",
+    "RobotModel",
+    "build_mjcf",
+    "build_model",
+    "deepest_self_penetration",
+    "frames_strip",
+    "has_collision",
+    "render_png",
+]
+
+__getattr__, __dir__ = lazy_face(__name__, {
+    "mjcf": ("build_mjcf", "build_model"),
+    "model": ("RobotModel", "deepest_self_penetration", "has_collision"),
+    "options": ("PhysicsOptions",),
+    "render": ("CameraView", "FrameRenderer", "frames_strip", "render_png"),
+})

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Final, Literal, get_args
 
-FORMAT = "roombots-robot/1"
-"""Format tag of robot files (``format:`` key); bump on incompatible changes."""
+FormatTag = Literal["roombots-robot/1"]
+"""The ``format:`` value of robot files (the schema's type); bump on incompatible changes."""
+FORMAT: Final[str] = get_args(FormatTag)[0]
+"""Format tag of robot files, as a string."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -1,21 +1,24 @@
 """Reading and validating robot files (YAML, format ``roombots-robot/1``; docs/robots.md).
 
-Every problem raises :class:`DescriptionError` with one line: ``FILE: ENTRY: PROBLEM``.
+Structure, types and ranges are the pydantic schema :class:`RobotFile`; what needs the whole
+structure (socket and joint names, sockets used once, connectivity, loops, cells) is checked
+in code. Every problem raises :class:`DescriptionError` with one line: ``FILE: ENTRY: PROBLEM``.
 """
 
 from __future__ import annotations
 
-import math
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
-import yaml
+from pydantic import AfterValidator, Discriminator, Field, StrictInt, StrictStr, Tag
 
 from roombots.errors import DescriptionError
+from roombots.fileformat import Angle, Strict, Text, describe, fail, one_line, parse_yaml, read_text
+from roombots.fileformat import validate as validate_schema
 from roombots.lattice.faces import FACE_NAMES
 from roombots.robot.assembly import Assembly, assemble, check_cells, check_loops
-from roombots.robot.description import FORMAT, Dock, RobotDescription, Socket
+from roombots.robot.description import Dock, FormatTag, RobotDescription, Socket
 from roombots.robot.module import (
     ACTIVE_CONNECTORS,
     HEMISPHERES,
@@ -26,6 +29,54 @@ from roombots.robot.module import (
 )
 
 BUILTIN_ROBOTS: tuple[str, ...] = ("module", "PAR", "PER", "SRS", "SRZ", "quad6", "quad6-7dof")
+MAX_MODULES = 1000
+"""Most modules a robot file may list (the pairwise cell check and MuJoCo grow with it)."""
+
+
+def _module_name(name: str) -> str:
+    if not name or "/" in name or not name.isprintable():
+        raise ValueError(f"bad module name {describe(name)} (a non-empty printable string without '/')")
+    return name
+
+
+ModuleName = Annotated[StrictStr, AfterValidator(_module_name)]
+
+
+class NamedModule(Strict):
+    """A module written as a mapping, ``{name: A}``."""
+
+    name: ModuleName
+
+
+def _module_form(value: Any) -> str:
+    return "@mapping" if isinstance(value, dict) else "@name"
+
+
+ModuleEntry = Annotated[Annotated[ModuleName, Tag("@name")] | Annotated[NamedModule, Tag("@mapping")],
+                        Discriminator(_module_form)]
+
+
+class DockEntry(Strict):
+    """A dock as written: two socket names and the connector rotation."""
+
+    a: StrictStr
+    b: StrictStr
+    rotation: Annotated[StrictInt, Field(ge=0, le=3)] = 0
+    """Quarter turns, 0..3 (docs/geometry.md)."""
+
+
+class RobotFile(Strict):
+    """Schema of a robot file: structure, types and ranges (docs/robots.md)."""
+
+    format: FormatTag
+    name: Annotated[StrictStr, Field(min_length=1)]
+    description: Text = ""
+    modules: Annotated[list[ModuleEntry], Field(min_length=1, max_length=MAX_MODULES)]
+    docks: list[DockEntry] | None = None
+    initial_angles: dict[StrictStr, Angle] | None = None
+    """Joint -> angle (rad), |angle| <= ANGLE_LIMIT_RAD."""
+    actuated: Annotated[list[StrictStr], Field(min_length=1)] | None = None
+    """Driven joints; absent: all joints."""
 
 
 def builtin_names() -> tuple[str, ...]:
@@ -39,81 +90,58 @@ def load_robot(name_or_file: str | Path) -> RobotDescription:
     for name in BUILTIN_ROBOTS:
         if text_name.lower() == name.lower():
             res = resources.files("roombots.robot").joinpath(f"builtins/{name}.yaml")
-            return parse_robot(res.read_text(), source=f"builtin:{name}")
+            return parse_robot(res.read_text(encoding="utf-8"), source=f"builtin:{name}")
     path = Path(name_or_file)
     if not path.exists():
-        raise DescriptionError(
-            f"{path}: no such robot file and no built-in robot of that name "
-            f"(built-ins: {', '.join(BUILTIN_ROBOTS)})")
-    return parse_robot(path.read_text(), source=str(path))
+        raise fail(DescriptionError, str(path), "file", "no such robot file and no built-in robot of that "
+                   f"name (built-ins: {', '.join(BUILTIN_ROBOTS)})")
+    return parse_robot(read_text(path, error=DescriptionError), source=str(path))
 
 
 def parse_robot(text: str, *, source: str = "<string>") -> RobotDescription:
     """Parse and validate a robot YAML document."""
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else "yaml"
-        raise DescriptionError(f"{source}: {where}: not valid YAML") from None
-    desc = _description(data, source)
+    data = parse_yaml(text, source=source, error=DescriptionError)
+    desc = _description(validate_schema(RobotFile, data, source=source, error=DescriptionError), source)
     validate(desc)
     return desc
 
 
 def validate(desc: RobotDescription) -> Assembly:
     """Check connectivity, cells and loop docks; return the assembly at the initial pose."""
-    assembly = assemble(desc)
-    check_loops(desc, assembly)
-    check_cells(desc, assembly)
+    try:
+        assembly = assemble(desc)
+        check_loops(desc, assembly)
+        check_cells(desc, assembly)
+    except DescriptionError as exc:
+        raise DescriptionError(one_line(str(exc))) from None
     return assembly
 
 
 def _fail(source: str, entry: str, problem: str) -> DescriptionError:
-    return DescriptionError(f"{source}: {entry}: {problem}")
+    return fail(DescriptionError, source, entry, problem)
 
 
-def _description(data: Any, source: str) -> RobotDescription:
-    if not isinstance(data, dict):
-        raise _fail(source, "document", "must be a mapping with keys format, name, modules, docks")
-    known = {"format", "name", "description", "modules", "docks", "initial_angles", "actuated"}
-    for key in data:
-        if key not in known:
-            raise _fail(source, str(key), f"unknown key (expected one of {', '.join(sorted(known))})")
-    if data.get("format") != FORMAT:
-        raise _fail(source, "format", f"must be {FORMAT!r}, got {data.get('format')!r}")
-    name = data.get("name")
-    if not isinstance(name, str) or not name:
-        raise _fail(source, "name", "missing or not a string")
-    modules = _modules(data.get("modules"), source)
-    docks = tuple(_dock(entry, i, modules, source) for i, entry in enumerate(data.get("docks") or []))
-    _check_sockets_once(docks, source)
-    joints = {f"{m}/{j}" for m in modules for j in JOINT_NAMES}
-    angles = _angles(data.get("initial_angles") or {}, joints, source)
-    actuated = _actuated(data.get("actuated"), modules, joints, source)
-    return RobotDescription(name=name, modules=modules, docks=docks, initial_angles=angles,
-                            actuated=actuated, source=source,
-                            description=str(data.get("description", "")))
-
-
-def _modules(raw: Any, source: str) -> tuple[str, ...]:
-    if not isinstance(raw, list) or not raw:
-        raise _fail(source, "modules", "must be a non-empty list of module names")
-    names: list[str] = []
-    for i, item in enumerate(raw):
-        name = item.get("name") if isinstance(item, dict) else item
-        if not isinstance(name, str) or not name or "/" in name:
-            raise _fail(source, f"modules[{i}]", f"bad module name {name!r} (a string without '/')")
-        if name in names:
+def _description(doc: RobotFile, source: str) -> RobotDescription:
+    modules = tuple(m if isinstance(m, str) else m.name for m in doc.modules)
+    seen: set[str] = set()
+    for i, name in enumerate(modules):
+        if name in seen:
             raise _fail(source, f"modules[{i}]", f"module {name!r} is listed twice")
-        names.append(name)
-    return tuple(names)
+        seen.add(name)
+    docks = tuple(_dock(entry, i, modules, source) for i, entry in enumerate(doc.docks or ()))
+    _check_sockets_once(docks, source)
+    joints = tuple(f"{m}/{j}" for m in modules for j in JOINT_NAMES)
+    angles = dict(doc.initial_angles or {})
+    for joint in angles:
+        if joint not in joints:
+            raise _fail(source, f"initial_angles.{joint}", "unknown joint (expected MODULE/M0|M1|M2)")
+    return RobotDescription(name=doc.name, modules=modules, docks=docks, initial_angles=angles,
+                            actuated=_actuated(doc.actuated, joints, source), source=source,
+                            description=doc.description)
 
 
-def _socket(text: Any, modules: tuple[str, ...], source: str, entry: str) -> Socket:
+def _socket(text: str, modules: tuple[str, ...], source: str, entry: str) -> Socket:
     """``MOD/X0``, ``MOD/X1``, ``MOD/HEMISPHERE/FACE`` or ``MOD/CUBE/FACE`` (cube A or B)."""
-    if not isinstance(text, str):
-        raise _fail(source, entry, f"socket must be a string like 'A/X1' or 'A/outer1/+x', got {text!r}")
     parts = text.split("/")
     if parts[0] not in modules:
         raise _fail(source, entry, f"unknown module {parts[0]!r} in socket {text!r}")
@@ -138,23 +166,15 @@ def _socket(text: Any, modules: tuple[str, ...], source: str, entry: str) -> Soc
     return Socket(module=parts[0], hemisphere=where, face=face)
 
 
-def _dock(raw: Any, index: int, modules: tuple[str, ...], source: str) -> Dock:
+def _dock(raw: DockEntry, index: int, modules: tuple[str, ...], source: str) -> Dock:
     entry = f"docks[{index}]"
-    if not isinstance(raw, dict) or "a" not in raw or "b" not in raw:
-        raise _fail(source, entry, "a dock needs keys a and b (sockets) and optionally rotation")
-    extra = set(raw) - {"a", "b", "rotation"}
-    if extra:
-        raise _fail(source, entry, f"unknown key {sorted(extra)[0]!r}")
-    a = _socket(raw["a"], modules, source, entry)
-    b = _socket(raw["b"], modules, source, entry)
+    a = _socket(raw.a, modules, source, f"{entry}.a")
+    b = _socket(raw.b, modules, source, f"{entry}.b")
     if a.module == b.module:
         raise _fail(source, entry, f"module {a.module} is docked to itself")
-    rotation = raw.get("rotation", 0)
-    if not isinstance(rotation, int) or isinstance(rotation, bool) or not 0 <= rotation <= 3:
-        raise _fail(source, entry, f"rotation must be an integer 0..3 (quarter turns), got {rotation!r}")
     if not (is_active(a.hemisphere, a.face) or is_active(b.hemisphere, b.face)):
         raise _fail(source, entry, f"neither {a} nor {b} is an active connector (X0 or X1)")
-    return Dock(a=a, b=b, rotation=rotation, index=index)
+    return Dock(a=a, b=b, rotation=raw.rotation, index=index)
 
 
 def _check_sockets_once(docks: tuple[Dock, ...], source: str) -> None:
@@ -168,29 +188,13 @@ def _check_sockets_once(docks: tuple[Dock, ...], source: str) -> None:
             seen[key] = dock.index
 
 
-def _angles(raw: Any, joints: set[str], source: str) -> dict[str, float]:
-    if not isinstance(raw, dict):
-        raise _fail(source, "initial_angles", "must be a mapping joint -> angle in radians")
-    out: dict[str, float] = {}
-    for joint, value in raw.items():
-        if joint not in joints:
-            raise _fail(source, f"initial_angles.{joint}", "unknown joint (expected MODULE/M0|M1|M2)")
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-            raise _fail(source, f"initial_angles.{joint}", f"angle must be a finite number (rad), got {value!r}")
-        out[joint] = float(value)
-    return out
-
-
-def _actuated(raw: Any, modules: tuple[str, ...], joints: set[str], source: str) -> tuple[str, ...]:
+def _actuated(raw: list[str] | None, joints: tuple[str, ...], source: str) -> tuple[str, ...]:
     if raw is None:
-        return tuple(f"{m}/{j}" for m in modules for j in JOINT_NAMES)
-    if not isinstance(raw, list):
-        raise _fail(source, "actuated", "must be a list of joint names")
-    out: list[str] = []
+        return joints
+    known = set(joints)
     for i, joint in enumerate(raw):
-        if joint not in joints:
+        if joint not in known:
             raise _fail(source, f"actuated[{i}]", f"unknown joint {joint!r} (expected MODULE/M0|M1|M2)")
-        if joint in out:
+        if joint in raw[:i]:
             raise _fail(source, f"actuated[{i}]", f"joint {joint} is listed twice")
-        out.append(joint)
-    return tuple(out)
+    return tuple(raw)

@@ -9,22 +9,30 @@ File format ``roombots-gait/1`` (docs/gaits.md)::
      "psi":   {"A/M0|A/M1": 1.2, ...},               # rad, one per CPG edge "i|j" (psi_ij)
      "evaluation": {...EvaluationSettings...},
      "result": {"fitness": ..., "status": ..., "distance_m": ...}}   # optional, informative
+
+Structure, types and ranges are the schema :class:`GaitDocument` (angles finite, |angle| <= 1000
+rad, R >= 0; evaluation settings as :class:`~roombots.sim.settings.EvaluationFile`); the names
+are checked against a robot by :func:`check_gait`.
 """
 
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Final, Literal, get_args
+
+from pydantic import Field, StrictStr
 
 from roombots.errors import GaitError
-from roombots.sim.settings import EvaluationSettings
+from roombots.fileformat import Amplitude, Angle, Strict, fail, parse_json, read_text, validate
+from roombots.sim.settings import EvaluationFile, EvaluationSettings
 
-GAIT_FORMAT = "roombots-gait/1"
-MODES = ("oscillation", "rotation", "locked")
+GaitFormatTag = Literal["roombots-gait/1"]
+GAIT_FORMAT: Final[str] = get_args(GaitFormatTag)[0]
+ModeName = Literal["oscillation", "rotation", "locked"]
+MODES: tuple[str, ...] = get_args(ModeName)
 
 
 def edge_key(a: str, b: str) -> str:
@@ -67,40 +75,45 @@ class Gait:
 
 
 def check_gait(gait: Gait, *, actuated: tuple[str, ...], edges: tuple[str, ...], source: str) -> None:
-    """Every actuated joint has a valid mode and the parameters it needs; no unknown names."""
+    """Against the robot: every actuated joint has a mode and the parameters it needs; no unknown
+    joint or edge. (Values are the schema's: a gait from a file is already in range.)"""
     for joint in gait.modes:
         if joint not in actuated:
-            raise GaitError(f"{source}: modes.{joint}: unknown joint (actuated: {', '.join(actuated)})")
+            raise fail(GaitError, source, f"modes.{joint}", f"unknown joint (actuated: {', '.join(actuated)})")
     for joint in actuated:
         mode = gait.modes.get(joint)
         if mode is None:
-            raise GaitError(f"{source}: modes: missing mode of actuated joint {joint}")
+            raise fail(GaitError, source, "modes", f"missing mode of actuated joint {joint}")
         if mode not in MODES:
-            raise GaitError(f"{source}: modes.{joint}: unknown mode {mode!r} (oscillation, rotation, locked)")
+            raise fail(GaitError, source, f"modes.{joint}", f"unknown mode {mode!r} (oscillation, rotation, locked)")
         if mode == "oscillation" and joint not in gait.R:
-            raise GaitError(f"{source}: R.{joint}: missing amplitude of oscillating joint")
+            raise fail(GaitError, source, f"R.{joint}", "missing amplitude of oscillating joint")
         if mode in ("oscillation", "locked") and joint not in gait.X:
-            raise GaitError(f"{source}: X.{joint}: missing offset of {mode} joint")
+            raise fail(GaitError, source, f"X.{joint}", f"missing offset of {mode} joint")
     for table, names in (("R", gait.R), ("X", gait.X)):
-        for joint, value in names.items():
+        for joint in names:
             if joint not in actuated:
-                raise GaitError(f"{source}: {table}.{joint}: unknown joint")
-            _finite(value, f"{source}: {table}.{joint}")
+                raise fail(GaitError, source, f"{table}.{joint}", "unknown joint")
     for edge in edges:
         if edge not in gait.psi:
-            raise GaitError(f"{source}: psi: missing phase lag of CPG edge {edge}")
-    for edge, value in gait.psi.items():
+            raise fail(GaitError, source, "psi", f"missing phase lag of CPG edge {edge}")
+    for edge in gait.psi:
         if edge not in edges:
-            raise GaitError(f"{source}: psi.{edge}: unknown CPG edge (edges: {', '.join(edges)})")
-        _finite(value, f"{source}: psi.{edge}")
-    for joint, value in gait.R.items():
-        if value < 0:
-            raise GaitError(f"{source}: R.{joint}: amplitude must be >= 0, got {value}")
+            raise fail(GaitError, source, f"psi.{edge}", f"unknown CPG edge (edges: {', '.join(edges)})")
 
 
-def _finite(value: object, where: str) -> None:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise GaitError(f"{where}: must be a finite number (rad), got {value!r}")
+class GaitDocument(Strict):
+    """Schema of a gait file (radians; docs/gaits.md)."""
+
+    format: GaitFormatTag
+    robot: StrictStr
+    modes: dict[StrictStr, ModeName] = Field(default_factory=dict)
+    R: dict[StrictStr, Amplitude] = Field(default_factory=dict)
+    X: dict[StrictStr, Angle] = Field(default_factory=dict)
+    psi: dict[StrictStr, Angle] = Field(default_factory=dict)
+    evaluation: EvaluationFile = Field(default_factory=EvaluationFile)
+    result: dict[StrictStr, Any] | None = None
+    """Informative: the fitness stored with the gait."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -125,48 +138,15 @@ class GaitFile:
         path.write_text(json.dumps(self.to_json(), indent=2) + "\n")
 
 
-def _table(doc: dict[str, Any], key: str, source: str) -> dict[str, Any]:
-    value = doc.get(key, {})
-    if not isinstance(value, dict):
-        raise GaitError(f"{source}: {key}: must be an object")
-    return value
-
-
 def parse_gait(doc: Any, *, source: str = "<gait>") -> GaitFile:
-    """Parse a gait document (structure only; :func:`check_gait` checks it against a robot)."""
-    if not isinstance(doc, dict):
-        raise GaitError(f"{source}: document: must be a JSON object")
-    if doc.get("format") != GAIT_FORMAT:
-        raise GaitError(f"{source}: format: must be {GAIT_FORMAT!r}, got {doc.get('format')!r}")
-    known = {"format", "robot", "modes", "R", "X", "psi", "evaluation", "result"}
-    for key in doc:
-        if key not in known:
-            raise GaitError(f"{source}: {key}: unknown key")
-    robot = doc.get("robot")
-    if not isinstance(robot, str):
-        raise GaitError(f"{source}: robot: missing or not a string")
-    modes = _table(doc, "modes", source)
-    for joint, mode in modes.items():
-        if mode not in MODES:
-            raise GaitError(f"{source}: modes.{joint}: unknown mode {mode!r} (oscillation, rotation, locked)")
-    tables = {}
-    for key in ("R", "X", "psi"):
-        t = _table(doc, key, source)
-        for name, value in t.items():
-            _finite(value, f"{source}: {key}.{name}")
-        tables[key] = {k: float(v) for k, v in t.items()}
-    settings = EvaluationSettings.from_json(doc.get("evaluation", {}), source=source)
-    gait = Gait(robot=robot, modes={str(k): str(v) for k, v in modes.items()}, **tables)
-    result = doc.get("result")
-    return GaitFile(gait=gait, settings=settings, result=result if isinstance(result, dict) else None)
+    """Parse a gait document (structure, types, ranges; :func:`check_gait` checks it against a robot)."""
+    d = validate(GaitDocument, doc, source=source, error=GaitError)
+    gait = Gait(robot=d.robot, modes=dict(d.modes), R=dict(d.R), X=dict(d.X), psi=dict(d.psi))
+    return GaitFile(gait=gait, settings=EvaluationSettings(**d.evaluation.model_dump()), result=d.result)
 
 
 def load_gait(path: Path) -> GaitFile:
     """Read a gait file."""
-    try:
-        doc = json.loads(Path(path).read_text())
-    except FileNotFoundError:
-        raise GaitError(f"{path}: no such gait file") from None
-    except json.JSONDecodeError as exc:
-        raise GaitError(f"{path}: line {exc.lineno}: not valid JSON") from None
-    return parse_gait(doc, source=str(path))
+    source = str(path)
+    return parse_gait(parse_json(read_text(Path(path), error=GaitError), source=source, error=GaitError),
+                      source=source)

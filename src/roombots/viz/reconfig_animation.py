@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from roombots.errors import RoombotsError
 from roombots.reconfig.grid.motion import LegPath, Order, angles_at, transition_time_s
 from roombots.reconfig.run.trace import frame_from_event, read_trace
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, continuous_poses
@@ -96,8 +97,21 @@ def _pose_at(kind: MetamoduleType, segs: list[_Segment], t: float) -> dict[str, 
     return continuous_poses(kind, config.angles, frame)
 
 
+def check_animation(trace: Path, out: Path, *, fps: int, frames: int) -> None:
+    """The inputs of :func:`animate`, checked before any drawing: an existing trace, a .mp4 or
+    .gif output, at least one frame and one frame per second."""
+    if not trace.exists():
+        raise RoombotsError(f"trace {trace}: file: no such file")
+    if out.suffix.lower() not in (".mp4", ".gif"):
+        raise RoombotsError(f"--out {out}: expected a .mp4 or .gif file")
+    if fps < 1 or frames < 1:
+        raise RoombotsError(f"--fps/--frames: expected positive numbers, got {fps} and {frames}")
+
+
 def animate(trace: Path, out: Path, fps: int = 12, frames: int = 120) -> Path:
-    """Render ``trace`` to ``out`` (.mp4 or .gif); returns the path."""
+    """Render ``trace`` to ``out`` (.mp4 or .gif, checked first by :func:`check_animation`); returns
+    the path."""
+    check_animation(trace, out, fps=fps, frames=frames)
     import imageio.v2 as imageio
     import matplotlib
 
@@ -116,7 +130,7 @@ def animate(trace: Path, out: Path, fps: int = 12, frames: int = 120) -> Path:
     colours = plt.get_cmap("tab10")
     seed_cells = [c for s in start.get("seeds", []) for c in s["cells"]]
     fig = plt.figure(figsize=(7, 6), dpi=90)
-    writer = imageio.get_writer(str(out), fps=fps) if out.suffix == ".mp4" else None
+    writer = imageio.get_writer(str(out), fps=fps) if out.suffix.lower() == ".mp4" else None
     gif_frames: list[Any] = []
     for k in range(frames):
         t = end_t * k / max(1, frames - 1)

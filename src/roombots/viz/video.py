@@ -135,3 +135,14 @@ def write_png(image: np.ndarray, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     iio.imwrite(path, image)
     return path
+
+
+def write_gait_video(engine: GaitEngine, gait: Gait, options: VideoOptions, *, mp4: Path,
+                     strip_png: Path | None = None) -> GaitVideo:
+    """Re-simulate and render one gait (:func:`record_gait`), write the mp4 and, when asked, the
+    strip of ``options.strip_frames`` snapshots (the paper's Figs. 11-12)."""
+    video = record_gait(engine, gait, options)
+    write_mp4(video.frames, mp4, video.fps)
+    if strip_png is not None:
+        write_png(strip(video, options.strip_frames), strip_png)
+    return video

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import json
 from pathlib import Path
+from typing import Any
 
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.grid.cloud_cache import CloudTable
@@ -19,8 +20,10 @@ DEMO_RUNS = ((Strategy.SLOPE, 0), (Strategy.GREEDY, 1), (Strategy.STEP, 0), (Str
 """(strategy, seed) tried in turn; the first assembled run is kept."""
 
 
-def demo_cube(out_dir: Path, animation: str = "cube.gif", frames: int = 90) -> dict[str, str]:
-    """Run the demo into ``out_dir``; returns the paths written (trace, result, animation)."""
+def demo_cube(out_dir: Path, animation: str = "cube.gif", frames: int = 90) -> dict[str, Any]:
+    """Run the demo into ``out_dir``: the first assembled run of :data:`DEMO_RUNS` (or the last
+    tried), its trace, result and an animation of ``frames`` frames; returns the paths written and
+    the outcome (assembled, moves, collisions, strategy, seed)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     tables = Tables(CloudTable())
@@ -39,4 +42,6 @@ def demo_cube(out_dir: Path, animation: str = "cube.gif", frames: int = 90) -> d
     result_path = out_dir / "cube-result.json"
     result_path.write_text(json.dumps(result.to_json(), indent=2) + "\n")
     movie = animate(trace_path, out_dir / animation, frames=frames)
-    return {"trace": str(trace_path), "result": str(result_path), "animation": str(movie)}
+    return {"trace": str(trace_path), "result": str(result_path), "animation": str(movie),
+            "assembled": result.success, "moves": result.moves, "collisions": result.collisions,
+            "strategy": strategy.value, "seed": seed}

@@ -41,6 +41,10 @@ class AgentOptions:
     detours: bool = True
     """Waypoint transitions allowed, after direct ones (False: direct paths only, the controller
     as it was before waypoint transitions)."""
+    fill_exits: bool = False
+    """A step into an approach layer must leave a free step out of its end state (given what it
+    knows), as a walking step must: a claimant then does not step into a pocket that a waiting
+    neighbour closes (on with the reserve protocol; off: the paper's runs as before)."""
 
 
 @dataclass(frozen=True, kw_only=True)

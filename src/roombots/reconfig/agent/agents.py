@@ -49,27 +49,38 @@ from __future__ import annotations
 
 from collections.abc import Container
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Literal
 
 import numpy as np
 
 from roombots.lattice.cells import Cell
+from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig.agent.agent_options import AgentOptions, Decision
 from roombots.reconfig.agent.beliefs import own_knowledge, public_knowledge
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy, away_from, force_vector, greedy_pause
 from roombots.reconfig.agent.locks import asked_to_make_way, blockers, locks_in
 from roombots.reconfig.agent.messages import Pose, SeedMessage, StatusMessage
 from roombots.reconfig.agent.step_order import ranked_steps
+from roombots.reconfig.grid.knowledge import Knowledge
 from roombots.reconfig.grid.motion import Move
 from roombots.reconfig.grid.ports import rotation_of_frame
 from roombots.reconfig.grid.reach import CONFIGURATIONS
 from roombots.reconfig.grid.world import World
 from roombots.reconfig.planning.approach import approach_layers, plan_fill
-from roombots.reconfig.planning.planner import PREFERENCE, Candidate, Knowledge, State, Tables, after, has_exit, realize
+from roombots.reconfig.planning.planner import PREFERENCE, Candidate, State, Tables, after, has_exit, realize
 from roombots.reconfig.planning.recipe import Seed
-from roombots.robot.metamodule import MetamoduleType, cells
+from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType
+from roombots.robot.metamodule import cells as _cells
 
-__all__ = ["AgentOptions", "Controller", "Decision"]
+__all__ = ["AgentOptions", "Controller", "Decision", "cells"]
+
+
+@lru_cache(maxsize=1 << 16)
+def cells(kind: MetamoduleType, config: LatticeConfiguration, foot: LatticeTransform) -> tuple[Cell, Cell, Cell, Cell]:
+    """The four cells of ``config`` at foot frame ``foot`` (``robot.metamodule.cells``, memoised:
+    the kinematics is pure and the simulation asks for the same states again and again)."""
+    return _cells(kind, config, foot)
 
 
 @dataclass
@@ -274,6 +285,8 @@ class Controller:
         claim = None if self.claimed is not None else target
         if fill:
             plan = self.fill_plan(seed, knowledge, v, detours)
+            if plan is not None and self.options.fill_exits and self.into_pocket(plan, knowledge):
+                plan = None
             if plan is not None:
                 self.plan = plan[1:]
                 if not plan:
@@ -305,6 +318,13 @@ class Controller:
                 self.stuck = 0
                 return Decision(action="move", move=move, target=target, field=vt)
         return None
+
+    def into_pocket(self, plan: list[Move], knowledge: Knowledge) -> bool:
+        """True when ``plan`` is a single step into an approach layer whose end state has no
+        free step out given ``knowledge`` (``AgentOptions.fill_exits``)."""
+        if len(plan) != 1 or plan[0].latch is None:
+            return False  # a fold, or an arrival with its fold
+        return not has_exit(self.kind, self.tables, after(self.kind, self.tables, plan[0]), knowledge, detours=True)
 
     def staging_point(self, seed: Seed, neighbours: dict[int, StatusMessage]) -> Cell | None:
         """Where an unclaimed metamodule keeps its distance from, or None when it may go in.

@@ -12,10 +12,11 @@ from collections.abc import Iterable, Mapping, Sequence
 from roombots.lattice.cells import Cell
 from roombots.reconfig.agent.messages import StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
+from roombots.reconfig.grid.knowledge import Knowledge
 from roombots.reconfig.grid.ports import frame_of
 from roombots.reconfig.grid.reach import CONFIGURATIONS
 from roombots.reconfig.grid.world import World, socket_sites
-from roombots.reconfig.planning.planner import Knowledge, Tables, seed_goals
+from roombots.reconfig.planning.planner import Tables, seed_goals
 from roombots.reconfig.planning.recipe import Seed
 from roombots.robot.metamodule import MetamoduleType
 

@@ -13,10 +13,11 @@ import numpy as np
 
 from roombots.lattice.cells import Cell
 from roombots.reconfig.agent.agent_options import AgentOptions
+from roombots.reconfig.grid.knowledge import Knowledge
 from roombots.reconfig.grid.mobility import step_offsets, viable_states
 from roombots.reconfig.grid.ports import FLOOR_NORMAL
 from roombots.reconfig.grid.reach import CONFIG_INDEX, CONFIGURATIONS
-from roombots.reconfig.planning.planner import Candidate, Knowledge, State, Tables, candidates, compose
+from roombots.reconfig.planning.planner import Candidate, State, Tables, candidates, compose
 from roombots.robot.metamodule import MetamoduleType
 
 

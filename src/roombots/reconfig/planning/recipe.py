@@ -25,7 +25,10 @@ Format (all positions in cells; see docs/reconfig.md)::
     variants:                          # optional per-type seed lists replacing `seeds`
       PAR: [...]
 
-Problems raise :class:`roombots.errors.RecipeError` naming the file, the entry and the issue.
+Structure, types and ranges are the schema :class:`RecipeDocument` (|coordinate| <= 1000 cells,
+1 <= height <= 100, 1 <= metamodules <= 1000; docs/reconfig.md); whether the seeds can be built
+is ``recipe_check``'s. Problems raise :class:`roombots.errors.RecipeError` naming the file, the
+entry and the issue.
 """
 
 from __future__ import annotations
@@ -33,17 +36,24 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
-import yaml
+from pydantic import AfterValidator, BeforeValidator, Field, StrictInt, ValidationInfo, field_validator, model_validator
 
 from roombots.errors import RecipeError
+from roombots.fileformat import Strict, Text, describe, length, parse_yaml, read_text, validate
 from roombots.lattice.cells import Cell
 from roombots.reconfig.grid.ports import Site
 from roombots.reconfig.grid.world import Wall, World
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import Shape
 
+COORD_LIMIT = 1000
+"""Largest |coordinate| of a cell in a recipe (cells; 110 m)."""
+MAX_HEIGHT = 100
+"""Most cell layers of a recipe's world (11 m)."""
+MAX_METAMODULES = 1000
+"""Most metamodules of a start layout."""
 
 @dataclass(frozen=True, kw_only=True)
 class Seed:
@@ -93,126 +103,167 @@ class Recipe:
         return self.variants.get(kind, self.seeds)
 
 
-def _fail(source: str, entry: str, problem: str) -> RecipeError:
-    return RecipeError(f"recipe {source}: {entry}: {problem}")
+Coord = Annotated[StrictInt, Field(ge=-COORD_LIMIT, le=COORD_LIMIT)]
+CellXY = Annotated[list[Coord], length(2)]
+CellXYZ = Annotated[list[Coord], length(3)]
 
 
-def _int_vector(value: Any, n: int, source: str, entry: str) -> tuple[int, ...]:
-    if (not isinstance(value, list | tuple) or len(value) != n
-            or not all(isinstance(v, int) and not isinstance(v, bool) for v in value)):
-        raise _fail(source, entry, f"expected a list of {n} integers, got {value!r}")
-    return tuple(int(v) for v in value)
+def _unit(vector: list[int]) -> list[int]:
+    if sum(abs(v) for v in vector) != 1:
+        raise ValueError(f"expected a unit lattice vector, got {vector}")
+    return vector
 
 
-def _mapping(value: Any, source: str, entry: str) -> dict[str, Any]:
-    if not isinstance(value, dict):
-        raise _fail(source, entry, f"expected a mapping, got {type(value).__name__}")
+def _horizontal(vector: list[int]) -> list[int]:
+    if abs(vector[0]) + abs(vector[1]) != 1:
+        raise ValueError(f"expected a horizontal unit vector, got {vector}")
+    return vector
+
+
+def _sign(value: int) -> int:
+    if value not in (-1, 1):
+        raise ValueError(f"must be -1 or 1, got {value}")
     return value
 
 
-def _parse_world(raw: Any, source: str) -> World:
-    w = _mapping(raw, source, "world")
-    floor = _mapping(w.get("floor"), source, "world.floor")
-    lo = _int_vector(floor.get("min"), 2, source, "world.floor.min")
-    hi = _int_vector(floor.get("max"), 2, source, "world.floor.max")
-    if lo[0] > hi[0] or lo[1] > hi[1]:
-        raise _fail(source, "world.floor", "min must not exceed max")
-    height = w.get("height", 8)
-    if not isinstance(height, int) or height < 1:
-        raise _fail(source, "world.height", f"expected a positive integer, got {height!r}")
-    walls = []
-    for i, raw_wall in enumerate(w.get("walls") or []):
-        entry = f"world.walls[{i}]"
-        wall = _mapping(raw_wall, source, entry)
-        axis, at, facing = wall.get("axis"), wall.get("at"), wall.get("facing")
-        if axis not in ("x", "y") or not isinstance(at, int) or facing not in (-1, 1):
-            raise _fail(source, entry, "needs axis (x or y), at (integer) and facing (-1 or 1)")
-        walls.append(Wall(axis=axis, at=at, facing=facing))
-    obstacles = frozenset(
-        _int_vector(c, 3, source, f"world.obstacles[{i}]") for i, c in enumerate(w.get("obstacles") or [])
-    )
-    return World(floor_min=(lo[0], lo[1]), floor_max=(hi[0], hi[1]), height=height,
-                 walls=tuple(walls), obstacles=obstacles)  # type: ignore[arg-type]
+def _config(steps: list[int]) -> list[int]:
+    outer, centre = (steps[i] for i in (0, 2, 3, 5)), (steps[i] for i in (1, 4))
+    if not (all(-1 <= s <= 1 for s in outer) and all(0 <= s <= 3 for s in centre)):
+        raise ValueError(f"expected joint steps (a0, a1, a2, b0, b1, b2) with outer steps in -1..1 and "
+                         f"centre steps a1, b1 in 0..3, got {steps}")
+    return steps
 
 
-def _parse_start(raw: Any, source: str) -> StartLayout:
-    if raw is None:
+def _parsed(parse: Any, names: str) -> BeforeValidator:
+    """A name (type, shape) looked up case-insensitively by the enum's own ``parse``."""
+
+    def check(value: Any) -> Any:
+        if isinstance(value, str):
+            return parse(value)
+        raise ValueError(f"must be one of {names}, got {describe(value)}")
+
+    return BeforeValidator(check)
+
+
+KindName = Annotated[MetamoduleType, _parsed(MetamoduleType.parse, "PAR, SRS, PER, SRZ")]
+ShapeName = Annotated[Shape, _parsed(Shape.parse, "I, L, S, U, 3D-S")]
+
+
+class FloorEntry(Strict):
+    """The floor port region, inclusive, (x, y) in cells."""
+
+    min: CellXY
+    max: CellXY
+
+    @model_validator(mode="after")
+    def _ordered(self) -> FloorEntry:
+        if self.min[0] > self.max[0] or self.min[1] > self.max[1]:
+            raise ValueError("min must not exceed max")
+        return self
+
+
+class WallEntry(Strict):
+    """A wall plane ``axis = at`` with ports facing ``facing``."""
+
+    axis: Literal["x", "y"]
+    at: Coord
+    facing: Annotated[StrictInt, AfterValidator(_sign)]
+    """-1 or 1: the side of the plane the ports face."""
+
+
+class WorldEntry(Strict):
+    """The world box: floor region, height (cell layers), walls and solid cells."""
+
+    floor: FloorEntry
+    height: Annotated[StrictInt, Field(ge=1, le=MAX_HEIGHT)] = 8
+    walls: list[WallEntry] | None = None
+    obstacles: list[CellXYZ] | None = None
+
+
+class StartEntry(Strict):
+    """Metamodules lying straight on the floor, side by side (cells)."""
+
+    metamodules: Annotated[StrictInt, Field(ge=1, le=MAX_METAMODULES)] = 4
+    origin: CellXY = [18, -3]
+    direction: Annotated[CellXY, AfterValidator(_horizontal)] = [1, 0]
+    spacing: CellXY = [0, 3]
+
+
+class FootEntry(Strict):
+    """The site a seed's latched end takes: its cell and the outward normal of the latched face."""
+
+    cell: CellXYZ
+    normal: Annotated[CellXYZ, AfterValidator(_unit)] = [0, 0, -1]
+
+
+class SeedEntry(Strict):
+    """One seed as written."""
+
+    name: Text | None = None
+    shape: ShapeName
+    foot: FootEntry
+    cells: Annotated[list[CellXYZ], length(4, "cells")]
+    rotation: Annotated[StrictInt, Field(ge=0, le=3)] | None = None
+    config: Annotated[list[StrictInt], length(6), AfterValidator(_config)] | None = None
+
+    @field_validator("config")
+    @classmethod
+    def _needs_rotation(cls, config: list[int] | None, info: ValidationInfo) -> list[int] | None:
+        if config is not None and "rotation" in info.data and info.data["rotation"] is None:
+            raise ValueError("a configuration needs the foot's rotation too")
+        return config
+
+
+Seeds = Annotated[list[SeedEntry], Field(min_length=1)]
+
+
+class RecipeDocument(Strict):
+    """Schema of a seeding recipe (positions in cells; docs/reconfig.md)."""
+
+    name: Text | None = None
+    description: Text = ""
+    types: list[KindName] | None = None
+    world: WorldEntry
+    start: StartEntry | None = None
+    seeds: Seeds
+    variants: dict[KindName, Seeds] | None = None
+
+
+def _seeds(entries: list[SeedEntry]) -> tuple[Seed, ...]:
+    return tuple(
+        Seed(index=i, name=s.name if s.name is not None else f"seed{i + 1}", shape=s.shape,
+             foot=Site((s.foot.cell[0], s.foot.cell[1], s.foot.cell[2]),
+                       (s.foot.normal[0], s.foot.normal[1], s.foot.normal[2])),
+             cells=tuple((c[0], c[1], c[2]) for c in s.cells),  # type: ignore[arg-type]
+             rotation=s.rotation,
+             config=None if s.config is None else tuple(s.config))  # type: ignore[arg-type]
+        for i, s in enumerate(entries))
+
+
+def _world(w: WorldEntry) -> World:
+    lo, hi = w.floor.min, w.floor.max
+    return World(floor_min=(lo[0], lo[1]), floor_max=(hi[0], hi[1]), height=w.height,
+                 walls=tuple(Wall(axis=x.axis, at=x.at, facing=1 if x.facing > 0 else -1) for x in w.walls or ()),
+                 obstacles=frozenset((c[0], c[1], c[2]) for c in w.obstacles or ()))
+
+
+def _start(s: StartEntry | None) -> StartLayout:
+    if s is None:
         return StartLayout()
-    s = _mapping(raw, source, "start")
-    n = s.get("metamodules", 4)
-    if not isinstance(n, int) or n < 1:
-        raise _fail(source, "start.metamodules", f"expected a positive integer, got {n!r}")
-    d = _int_vector(s.get("direction", [1, 0]), 2, source, "start.direction")
-    if abs(d[0]) + abs(d[1]) != 1:
-        raise _fail(source, "start.direction", f"expected a horizontal unit vector, got {list(d)}")
-    o = _int_vector(s.get("origin", [18, -3]), 2, source, "start.origin")
-    sp = _int_vector(s.get("spacing", [0, 3]), 2, source, "start.spacing")
-    return StartLayout(metamodules=n, origin=(o[0], o[1]), direction=(d[0], d[1]),
-                       spacing=(sp[0], sp[1]))
-
-
-def _parse_seeds(raw: Any, source: str, entry: str) -> tuple[Seed, ...]:
-    if not isinstance(raw, list) or not raw:
-        raise _fail(source, entry, "expected a non-empty list of seeds")
-    seeds = []
-    for i, raw_seed in enumerate(raw):
-        e = f"{entry}[{i}]"
-        s = _mapping(raw_seed, source, e)
-        try:
-            shape = Shape.parse(str(s.get("shape")))
-        except ValueError as exc:
-            raise _fail(source, f"{e}.shape", str(exc)) from None
-        foot = _mapping(s.get("foot"), source, f"{e}.foot")
-        cell = _int_vector(foot.get("cell"), 3, source, f"{e}.foot.cell")
-        normal = _int_vector(foot.get("normal", [0, 0, -1]), 3, source, f"{e}.foot.normal")
-        if sum(abs(v) for v in normal) != 1:
-            raise _fail(source, f"{e}.foot.normal", f"expected a unit lattice vector, got {list(normal)}")
-        cells_raw = s.get("cells")
-        if not isinstance(cells_raw, list) or len(cells_raw) != 4:
-            raise _fail(source, f"{e}.cells", "expected a list of 4 cells")
-        cells = tuple(_int_vector(c, 3, source, f"{e}.cells[{k}]") for k, c in enumerate(cells_raw))
-        name = str(s.get("name", f"seed{i + 1}"))
-        rotation = s.get("rotation")
-        if rotation is not None and rotation not in (0, 1, 2, 3):
-            raise _fail(source, f"{e}.rotation", f"expected 0, 1, 2 or 3, got {rotation!r}")
-        config = s.get("config")
-        if config is not None:
-            config = _int_vector(config, 6, source, f"{e}.config")
-            if rotation is None:
-                raise _fail(source, f"{e}.config", "a configuration needs the foot's rotation too")
-        seeds.append(Seed(index=i, name=name, shape=shape,
-                          foot=Site((cell[0], cell[1], cell[2]), (normal[0], normal[1], normal[2])),
-                          cells=cells, rotation=rotation, config=config))  # type: ignore[arg-type]
-    return tuple(seeds)
+    return StartLayout(metamodules=s.metamodules, origin=(s.origin[0], s.origin[1]),
+                       direction=(s.direction[0], s.direction[1]), spacing=(s.spacing[0], s.spacing[1]))
 
 
 def parse_recipe(text: str, source: str) -> Recipe:
     """Parse recipe YAML text (``source`` names it in error messages)."""
-    try:
-        raw = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        line = getattr(getattr(exc, "problem_mark", None), "line", None)
-        where = f"line {line + 1}" if line is not None else "file"
-        raise _fail(source, where, "not valid YAML") from None
-    doc = _mapping(raw, source, "document")
-    types = []
-    for i, t in enumerate(doc.get("types") or [k.name for k in MetamoduleType]):
-        try:
-            types.append(MetamoduleType.parse(str(t)))
-        except ValueError as exc:
-            raise _fail(source, f"types[{i}]", str(exc)) from None
-    variants = {}
-    for name, seeds in (_mapping(doc.get("variants") or {}, source, "variants")).items():
-        try:
-            kind = MetamoduleType.parse(str(name))
-        except ValueError as exc:
-            raise _fail(source, f"variants.{name}", str(exc)) from None
-        variants[kind] = _parse_seeds(seeds, source, f"variants.{name}")
+    where = f"recipe {source}"
+    doc = validate(RecipeDocument, parse_yaml(text, source=where, error=RecipeError), source=where,
+                   error=RecipeError)
     return Recipe(
-        name=str(doc.get("name", Path(source).stem)), source=source,
-        description=str(doc.get("description", "")), types=tuple(types),
-        world=_parse_world(doc.get("world"), source), start=_parse_start(doc.get("start"), source),
-        seeds=_parse_seeds(doc.get("seeds"), source, "seeds"), variants=variants,
+        name=doc.name if doc.name is not None else Path(source).stem, source=source,
+        description=doc.description, types=tuple(doc.types or MetamoduleType), world=_world(doc.world),
+        start=_start(doc.start), seeds=_seeds(doc.seeds),
+        variants={kind: _seeds(seeds) for kind, seeds in (doc.variants or {}).items()},
     )
 
 
@@ -225,15 +276,12 @@ def shipped_recipes() -> list[str]:
 def load_recipe(name_or_file: str) -> Recipe:
     """Load a shipped recipe by name (``cube``, ``chair-8``) or a YAML file by path."""
     path = Path(name_or_file)
-    if path.suffix in (".yaml", ".yml") or path.exists():
-        try:
-            text = path.read_text()
-        except OSError as exc:
-            raise RecipeError(f"recipe {name_or_file}: file: cannot read ({exc.strerror})") from None
-        return parse_recipe(text, str(path))
     folder = resources.files("roombots.reconfig") / "recipes"
     shipped = folder / f"{name_or_file}.yaml"
+    is_name = path.suffix not in (".yaml", ".yml") and shipped.is_file()
+    if not is_name and (path.suffix in (".yaml", ".yml") or path.exists()):
+        return parse_recipe(read_text(path, error=RecipeError, source=f"recipe {path}"), str(path))
     if not shipped.is_file():
         names = ", ".join(shipped_recipes())
         raise RecipeError(f"recipe {name_or_file}: name: no such file or shipped recipe ({names})")
-    return parse_recipe(shipped.read_text(), name_or_file)
+    return parse_recipe(shipped.read_text(encoding="utf-8"), name_or_file)

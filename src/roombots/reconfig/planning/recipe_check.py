@@ -12,6 +12,8 @@ the world and the earlier seeds.
 
 from __future__ import annotations
 
+from functools import cache
+
 from roombots.errors import RecipeError
 from roombots.lattice.cells import Cell
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
@@ -32,6 +34,12 @@ from roombots.reconfig.planning.planner import (
 from roombots.reconfig.planning.recipe import Recipe, Seed
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import classify, shape_counts
+
+
+@cache
+def _shape_counts(kind: MetamoduleType) -> dict[str, int]:
+    """``shape_counts(kind)`` once per type (it classifies all 1296 configurations, about 1 s)."""
+    return dict(shape_counts(kind))
 
 
 def _entry(recipe: Recipe, kind: MetamoduleType, i: int) -> str:
@@ -95,7 +103,7 @@ def validate(recipe: Recipe, kind: MetamoduleType, tables: Tables | None = None)
         for c in seed.cells:
             if c in built:
                 raise RecipeError(f"recipe {src}: {e}: overlaps seeds[{built[c]}] at cell {list(c)}")
-        if shape_counts(kind)[seed.shape.value] == 0:
+        if _shape_counts(kind).get(seed.shape.value, 0) == 0:
             raise RecipeError(f"recipe {src}: {e}: type {kind.name} cannot take shape {seed.shape.value}")
         if not seed_goals(kind, seed):
             raise RecipeError(f"recipe {src}: {e}: no {kind.name} configuration with its foot at "

@@ -12,6 +12,7 @@ getting anywhere).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -73,6 +74,9 @@ class RunResult:
     sim_time_s: float
     seeds_filled: int
     seeds_total: int
+    protocol: dict[str, Any] | None = None
+    """Costs of the ``reserve`` protocol (messages, lost, requests, refusals, timeouts, time spent
+    waiting for grants); None for the paper's runs (``none``: the JSON as before)."""
 
     @property
     def moves(self) -> int:
@@ -92,4 +96,4 @@ class RunResult:
             "moves_per_metamodule": list(self.moves_per_metamodule),
             "average_moves": round(self.average_moves, 3), "sim_time_s": round(self.sim_time_s, 3),
             "seeds_filled": self.seeds_filled, "seeds_total": self.seeds_total,
-        }
+        } | ({"protocol": self.protocol} if self.protocol is not None else {})

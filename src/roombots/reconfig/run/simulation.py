@@ -10,6 +10,12 @@ in motion, at hemisphere resolution (half-cells, ``roombots.reconfig.grid.clouds
 cells against the cells every other metamodule stands in or is moving to; on overlap the one
 starting later (this one) aborts and returns to its start (counted once; going half way along
 its legs and back takes its joint time), so static states never overlap.
+
+Coordination (``RunConfig.coordination``): with NONE (the default here, the paper's behaviour)
+a controller starts its transition at once; with RESERVE it first asks the metamodules in
+range (``reserve_layer``, ``roombots.reconfig.agent.reservation``) and starts only on their
+grants, so the collision check above never fires. Faults (``RunConfig.faults``): lost and late
+local messages, a metamodule that stops for ever.
 """
 
 from __future__ import annotations
@@ -20,14 +26,18 @@ from typing import Any
 import numpy as np
 
 from roombots.lattice.cells import Cell, manhattan
-from roombots.reconfig.agent.agents import AgentOptions, Controller, Decision
+from roombots.reconfig.agent.agent_options import AgentOptions, Decision
+from roombots.reconfig.agent.agents import Controller
+from roombots.reconfig.agent.coordination import Coordination, ReserveOptions
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy
 from roombots.reconfig.agent.messages import SeedMessage, StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
 from roombots.reconfig.planning.planner import Tables
 from roombots.reconfig.planning.recipe import Recipe
+from roombots.reconfig.run.faults import Faults, blame, check_faults, run_extras
 from roombots.reconfig.run.outcomes import DeadlockRule, ProgressTracker, RunResult
+from roombots.reconfig.run.reserve_layer import ReserveLayer
 from roombots.reconfig.run.start import start_states, states_at
 from roombots.reconfig.run.trace import TraceWriter, state_fields
 from roombots.robot.metamodule import MetamoduleType
@@ -58,6 +68,11 @@ class RunConfig:
     plan_depth: int = 3
     feet: tuple[tuple[int, int], ...] | None = None
     """Explicit start foot cells (x, y) instead of the recipe's row layout."""
+    coordination: Coordination = Coordination.NONE
+    """NONE: the paper's free-running controllers (traces as before); RESERVE: a move starts
+    only once every metamodule in range granted its cloud (``reserve_layer``)."""
+    reserve: ReserveOptions = ReserveOptions()
+    faults: Faults = Faults()
 
 
 @dataclass
@@ -67,6 +82,7 @@ class _Body:
     controller: Controller
     clock: float
     moving: Move | None = None
+    failed: bool = False
 
     def solid(self, tables: Tables) -> frozenset[HalfCell]:
         """Half-cells it fills now: its swept cloud while moving, else its hemispheres."""
@@ -100,7 +116,9 @@ class Simulation:
         self.backoff: dict[int, float] = {}
         self.filled: set[int] = set()
         self.tracker = ProgressTracker(config.rule)
-        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth)
+        self.layer: ReserveLayer | None = None
+        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth,
+                               fill_exits=config.coordination is Coordination.RESERVE)
         n = config.metamodules or config.recipe.start.metamodules
         if config.feet is not None:
             states = states_at(config.kind, config.recipe, list(config.feet))
@@ -112,6 +130,10 @@ class Simulation:
                   clock=float(1.0 + self.rng.uniform(-config.clock_spread, config.clock_spread)))
             for i, s in enumerate(states)
         ]
+        check_faults(config.faults, len(self.bodies), config.coordination, config.reserve,
+                     clock_spread=config.clock_spread, step_jitter_s=config.step_jitter_s)
+        if config.coordination is Coordination.RESERVE:
+            self.layer = ReserveLayer(self)
 
     # -- helpers ------------------------------------------------------------------------
     def _fields(self, body: _Body) -> dict[str, Any]:
@@ -128,6 +150,11 @@ class Simulation:
         self.tracker.progress(time_s)
 
     def _broadcast_status(self, time_s: float, body: _Body, move: Move | None) -> None:
+        if self.layer is not None:
+            msg = self.layer.broadcast_status(time_s, body, move)
+            self.trace.write(time_s, msg.sender, "status", foot={"cell": list(msg.foot.cell),
+                                                                 "rotation": msg.rotation})
+            return
         msg = body.controller.status(time_s, move)
         foot = np.asarray(msg.foot.cell, float)
         for other in self.bodies:
@@ -146,10 +173,17 @@ class Simulation:
         self.trace.write(time_s, c.ident, "settled", seed=seed, **self._fields(body))
         self._broadcast_seed(time_s, c.ident, seed, "filled", final=c.status(time_s))
 
+    def _fail(self, time_s: float, body: _Body) -> None:
+        """The metamodule stops for ever (a transition in progress still ends)."""
+        body.failed = True
+        if self.layer is not None:
+            self.layer.protocols[body.controller.ident].pending = None
+        self.trace.write(time_s, body.controller.ident, "failed")
+
     # -- events -------------------------------------------------------------------------
     def _tick(self, time_s: float, body: _Body) -> None:
         c = body.controller
-        if c.settled:
+        if c.settled or body.failed:
             return
         decision = c.decide(time_s)
         self._broadcast_status(time_s, body, decision.move if decision.action == "move" else None)
@@ -159,7 +193,10 @@ class Simulation:
         if decision.action == "settle" and c.claimed is not None:
             self._settle(time_s, body, c.claimed)
         elif decision.action == "move" and decision.move is not None:
-            self._start_move(time_s, body, decision)
+            if self.layer is not None:
+                self.layer.request(time_s, body, decision)
+            else:
+                self._start_move(time_s, body, decision)
         else:
             wait = max(decision.wait_s, 0.5) * body.clock
             self.trace.write(time_s, c.ident, decision.action, wait_s=round(wait, 6))
@@ -196,6 +233,8 @@ class Simulation:
         c = body.controller
         move = body.moving
         body.moving = None
+        if self.layer is not None:  # released as the joints stop, from where it asked (its old foot)
+            self.layer.finished(time_s, body)
         if move is not None and not aborted:
             c.completed(move)
         self.trace.write(time_s, c.ident, "abort_end" if aborted else "move_end", **self._fields(body))
@@ -204,7 +243,7 @@ class Simulation:
         self.tracker.moved(time_s, c.ident, target, dist)
         if c.claimed is not None and c.fills(self.seeds[c.claimed]):
             self._settle(time_s, body, c.claimed)
-        else:
+        elif not body.failed:
             self.queue.push(time_s + self.backoff.pop(c.ident, 0.0), c.ident, "tick")
 
     # -- run ----------------------------------------------------------------------------
@@ -214,11 +253,14 @@ class Simulation:
         self.trace.write(0.0, None, "run_start", recipe=cfg.recipe.name, type=cfg.kind.name,
                          strategy=cfg.strategy.value, seed=cfg.seed, metamodules=len(self.bodies),
                          seeds=[{"shape": s.shape.value, "foot": s.foot.to_json(),
-                                 "cells": [list(c) for c in s.cells]} for s in self.seeds])
+                                 "cells": [list(c) for c in s.cells]} for s in self.seeds],
+                         **run_extras(cfg.faults, cfg.coordination, cfg.clock_spread))
         for b in self.bodies:
             self.trace.write(0.0, b.controller.ident, "placed", **self._fields(b))
             self.queue.push(float(self.rng.uniform(0.0, cfg.start_spread_s)), b.controller.ident,
                             "tick")
+        if cfg.faults.fail_metamodule is not None:
+            self.queue.push(cfg.faults.fail_at_s, cfg.faults.fail_metamodule, "fail")
         self.reason = ""
 
     def step(self) -> bool:
@@ -229,8 +271,12 @@ class Simulation:
         body = self.bodies[ev.agent]
         if ev.kind == "tick":
             self._tick(ev.time_s, body)
-        else:
+        elif ev.kind in ("move_end", "abort_end"):
             self._end_move(ev.time_s, body, aborted=ev.kind == "abort_end")
+        elif ev.kind == "fail":
+            self._fail(ev.time_s, body)
+        elif self.layer is not None:
+            self.layer.handle(ev.time_s, body, ev.kind, ev.data)
         if len(self.filled) == len(self.seeds):
             return False
         active = sum(1 for b in self.bodies if not b.controller.settled
@@ -250,11 +296,13 @@ class Simulation:
         deadlock = not success
         t = self.queue.now_s
         if deadlock:
+            self.reason = self.reason + blame(self.layer, [b.controller.ident for b in self.bodies if b.failed])
             self.trace.write(t, None, "deadlock", reason=self.reason)
         result = RunResult(success=success, deadlock=deadlock, reason=self.reason or "assembled",
                            collisions=self.collisions,
                            moves_per_metamodule=tuple(b.controller.moves for b in self.bodies),
-                           sim_time_s=t, seeds_filled=len(self.filled), seeds_total=len(self.seeds))
+                           sim_time_s=t, seeds_filled=len(self.filled), seeds_total=len(self.seeds),
+                           protocol=self.layer.summary() if self.layer is not None else None)
         self.trace.write(t, None, "run_end", **result.to_json())
         self.trace.close()
         return result
@@ -279,4 +327,5 @@ class Simulation:
 def run(config: RunConfig, tables: Tables, trace: TraceWriter | None = None) -> RunResult:
     """Run one simulation."""
     return Simulation(config, tables, trace).run()
+
 

@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from roombots.errors import RecipeError
 from roombots.lattice.cells import Cell
+from roombots.reconfig.grid.knowledge import apply
 from roombots.reconfig.grid.ports import floor_site, frame_of, site_of_frame
 from roombots.reconfig.grid.reach import CONFIGURATIONS, reach_table
-from roombots.reconfig.planning.planner import State, apply
+from roombots.reconfig.planning.planner import State
 from roombots.reconfig.planning.recipe import Recipe
 from roombots.robot.metamodule import MetamoduleType
 

@@ -10,7 +10,13 @@ steps] per leg, in order; a direct transition turns each changed joint once), ``
 joints of the legs), ``latch`` (site or null), ``duration_s``, ``field`` (V_f) and ``cloud``
 (world cells of the swept cloud). Other events: ``run_start`` (parameters and the
 recipe's seeds), ``status``, ``pause``, ``wait``, ``abort`` (a collision: ``with``),
-``move_end``, ``seed_taken``, ``seed_filled``, ``deadlock``, ``run_end``.
+``move_end``, ``seed_taken``, ``seed_filled``, ``deadlock``, ``run_end``. With
+``--coordination reserve`` (or faults): ``run_start`` adds ``coordination``, ``message_loss``,
+``delay_s``, ``clock_spread``, ``fail_metamodule``, ``fail_at_s``; ``request`` (``attempt``,
+``priority`` [Lamport time, id], ``present``: the ids in range), and an attempt given up:
+``refused`` (``by``), ``timeout`` (``missing``), ``yield`` (``to``: an older wish),
+``unusable`` (its lease too short, or its own grant binds it); ``failed``; ``run_end`` adds
+``protocol`` (the costs). Traces of ``none`` without faults have none of these.
 """
 
 from __future__ import annotations

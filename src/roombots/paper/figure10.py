@@ -62,6 +62,10 @@ class Fig10Options:
     optimizer: str = "hybrid-pso"
 
     def __post_init__(self) -> None:
+        if not self.robots:
+            raise RoombotsError("--robots: give at least one name")
+        if not self.modes:
+            raise RoombotsError("--modes: give at least one name")
         if self.runs < 1:
             raise RoombotsError(f"--runs: need at least 1 run, got {self.runs}")
         for mode in self.modes:
@@ -79,6 +83,11 @@ class Fig10Options:
     def specs(self) -> list[RunSpec]:
         """Every run, robot-major."""
         return [self.spec(r, m, k) for r in self.robots for m in self.modes for k in range(self.runs)]
+
+    @property
+    def total_iterations(self) -> int:
+        """Iterations of the whole sweep (what a progress bar counts)."""
+        return len(self.robots) * len(self.modes) * self.runs * self.iterations
 
 
 def run_fig10(store: ExperimentStore, options: Fig10Options, *, on_progress: ProgressCallback | None = None,
@@ -201,3 +210,18 @@ def draw_fig10(doc: dict[str, Any], out: Path) -> None:
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     plt.close(fig)
+
+
+def reproduce_figure10(db: Path, out: Path, options: Fig10Options, *, on_progress: ProgressCallback | None = None,
+                    scheduler: str | None = None, threads: int | None = None) -> dict[str, Any]:
+    """Run (or resume) the sweep in the database ``db``, draw the figure into ``out`` and write its
+    ``.csv`` and ``.json`` beside it; returns the summary with the paths and the new evaluations."""
+    with ExperimentStore.open(db) as store:
+        new = run_fig10(store, options, on_progress=on_progress, scheduler=scheduler, threads=threads)
+        doc = fig10_document(store, options)
+    try:
+        draw_fig10(doc, out)
+        paths = write_summary(doc, out, new_evaluations=new)
+    except OSError as exc:
+        raise RoombotsError(f"{out}: cannot write the figure or its summary: {exc.strerror}") from exc
+    return doc | {"out": str(out), "csv": str(paths[0]), "json": str(paths[1]), "new_evaluations": new}

@@ -1,0 +1,68 @@
+"""``roombots bench furniture``: planning time against goal size, 4 to 64 metamodules.
+
+The goals are *stages*: ``nx`` x ``ny`` library stools side by side (a stool is a 4 x 2 seat
+33 cm high on two pairs of legs, 4 metamodules), ``4 nx ny`` metamodules, so that every size is
+the same kind of furniture and the growth of the planner's work can be seen: 1 x 1 (4), 2 x 1
+(8), 2 x 2 (16), 4 x 2 (32), 4 x 4 (64 metamodules, 256 cells). Each row is one plan from
+scratch (refusal checks, placements, search, and the ``recipe_check`` proof), timed on the
+wall clock after the type's look-up tables are built (reported separately, once).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any
+
+from roombots.errors import RoombotsError
+from roombots.furniture.goal import Goal, goal_from_cells
+from roombots.furniture.kinds import kind_arrays
+from roombots.furniture.library import load_goal
+from roombots.furniture.plan import plan
+from roombots.lattice.cells import Cell
+from roombots.reconfig.planning.planner import Tables
+from roombots.robot.metamodule import MetamoduleType
+
+STAGES: dict[int, tuple[int, int]] = {4: (1, 1), 8: (2, 1), 16: (2, 2), 32: (4, 2), 64: (4, 4)}
+"""Metamodules -> stools along x and along y."""
+
+
+def bench_sizes(text: str) -> list[int]:
+    """``--sizes``: comma-separated metamodule counts among ``STAGES``."""
+    try:
+        sizes = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise RoombotsError(f"--sizes: expected comma-separated integers, got {text!r}") from None
+    bad = [s for s in sizes if s not in STAGES]
+    if bad or not sizes:
+        raise RoombotsError(f"--sizes: each size must be one of {', '.join(map(str, STAGES))}, got {text!r}")
+    return sizes
+
+
+def stage(metamodules: int) -> Goal:
+    """The stage of ``metamodules`` (a key of ``STAGES``): stools side by side."""
+    nx, ny = STAGES[metamodules]
+    stool = load_goal("stool").cells
+    cells: list[Cell] = [(x + 4 * i, y + 2 * j, z) for i in range(nx) for j in range(ny) for x, y, z in stool]
+    return goal_from_cells(f"stage-{metamodules}", cells, f"{nx} x {ny} stools side by side")
+
+
+def bench(tables: Tables, kind: MetamoduleType, sizes: list[int],
+          progress: Callable[[str], None] | None = None) -> list[dict[str, Any]]:
+    """One row per size: metamodules, cells, planning and search time, structures and tests."""
+    started = time.perf_counter()
+    kind_arrays(tables.clouds, kind)  # the leg graph: built once per type, not part of a plan
+    if progress:
+        progress(f"{kind.name} look-up tables in {time.perf_counter() - started:.1f} s")
+    rows = []
+    for n in sizes:
+        goal = stage(n)
+        t0 = time.perf_counter()
+        planned = plan(goal, kind, tables)
+        wall = time.perf_counter() - t0
+        rows.append({"metamodules": n, "cells": len(goal.cells), "planning_s": round(wall, 3),
+                     "search_s": round(planned.stats.search_s, 3), "states": planned.stats.states,
+                     "checks": planned.stats.checks, "memo_hits": planned.stats.memo_hits})
+        if progress:
+            progress(f"{n} metamodules planned in {wall:.1f} s")
+    return rows
