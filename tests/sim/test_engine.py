@@ -111,8 +111,9 @@ def test_slew_limit_formula_per_backend(backend):
 
 
 def test_joints_driven_by_gaits_stay_within_5_percent_of_the_speed_limit():
-    """Under gravity and contacts, the slewed servo keeps joints at or below the limit; only
-    impacts that back-drive the gearbox exceed it, briefly (measured: under 0.5% of samples)."""
+    """Under gravity and contacts, every joint of the engine's own model keeps within 1.05 x its
+    limit in >= 99.9 % of samples and never exceeds 1.10 x (per joint, not pooled; the servo
+    model's full check is tests/physics/test_servo_limits.py)."""
     desc = load_robot("PER")
     engine = GaitEngine.build(desc, EvaluationSettings(duration_s=4.0, settle_s=0.5), threads=2)
     gaits = random_gaits(engine.controller, 8, seed=2)
@@ -120,7 +121,8 @@ def test_joints_driven_by_gaits_stay_within_5_percent_of_the_speed_limit():
     m = engine.robot.model
     ratios = np.stack([np.abs(state[:, :, 1 + m.nq + engine.robot.joint_dof_index(j)])
                        / JOINT_BY_NAME[j.split("/")[1]].speed_limit_rad_s for j in desc.joints])
-    assert float((ratios > 1.05).mean()) < 0.01
+    assert (ratios <= 1.05).mean(axis=(1, 2)).min() >= 0.999
+    assert float(ratios.max()) <= 1.10
     assert float(np.median(ratios.max(axis=(1, 2)))) > 0.5  # joints do move fast
 
 

@@ -17,10 +17,14 @@ from roombots.sim.gait import load_gait
 def gait_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in name or robot file."),
               gait: Path = typer.Option(..., "--gait", help="Gait file (JSON)."),
               threads: int = typer.Option(0, help="MuJoCo threads (0: one per core)."),
+              robustness: bool = typer.Option(False, "--robustness", help=(
+                  "Also re-evaluate at floor friction 0.6 / 0.8 / 1.2, with the elliptic cone and at "
+                  "timestep / 4, and measure the foot slip speed (docs/gaits.md).")),
               json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """Fitness, status and distance of one gait, under the evaluation settings in its file."""
     import mujoco
 
+    from roombots.physics.options import PHYSICS_MODEL_VERSION
     from roombots.sim.engine import GaitEngine
 
     desc = load_robot(robot)
@@ -34,13 +38,23 @@ def gait_eval(robot: str = typer.Argument(..., metavar="ROBOT", help="Built-in n
     engine.controller.check(gf.gait, source=str(gait))
     result = engine.evaluate([gf.gait])[0]
     engine.close()
-    doc = {"robot": desc.name, "fitness": result.fitness, "status": result.status,
-           "distance_m": result.distance_m, "speed_cm_s": 100 * result.fitness}
+    doc: dict[str, object] = {"robot": desc.name, "fitness": result.fitness, "status": result.status,
+                              "distance_m": result.distance_m, "speed_cm_s": 100 * result.fitness,
+                              "physics_model_version": PHYSICS_MODEL_VERSION}
+    report = None
+    if robustness:
+        from roombots.sim.robustness import robustness_report
+
+        with err_console.status(f"robustness of {gait}: 5 re-evaluations and the foot slip"):
+            report = robustness_report(desc, gf.gait, gf.settings, threads=threads or None)
+        doc["robustness"] = report.to_json()
     if json_out:
         emit_json(doc)
-    else:
-        out_console.print(f"{desc.name}: fitness {result.fitness:.4f} m/s ({100 * result.fitness:.1f} cm/s), "
-                          f"status {result.status}, distance {result.distance_m:.3f} m", highlight=False)
+        return
+    out_console.print(f"{desc.name}: fitness {result.fitness:.4f} m/s ({100 * result.fitness:.1f} cm/s), "
+                      f"status {result.status}, distance {result.distance_m:.3f} m", highlight=False)
+    if report is not None:
+        out_console.print(report.table(), highlight=False)
 
 
 @gait_app.command("random")

@@ -2,11 +2,13 @@
 
 One body per hemisphere, named ``<module>/<hemisphere>``; a hinge per joint named
 ``<module>/M0|M1|M2`` with no range and angle 0 at home (the initial pose is ``qpos0`` through
-each hinge's ``ref``); a position servo per joint with the hardware torque limit as
-``forcerange``, back-EMF damping setting the no-load speed, and gearbox armature. Sites
-``<module>/cubeA`` and ``<module>/cubeB`` at the cube centres, aligned with the module frame.
-Parts joined by a joint or docked face to face never collide (listed as ``<exclude>``);
-every other pair of robot parts does, and a contact sensor reports the deepest one.
+each hinge's ``ref``). Each joint has a servo (``physics.servo``): a ``<dcmotor>`` named like the
+joint (controls ``0 .. n-1``: position targets in rad, one per joint in description order) and the
+gearbox (armature, overspeed lock: joint damping and an inert element ``<joint>/gearbox``,
+controls ``n .. 2n-1``, ignored). Sites ``<module>/cubeA`` and ``<module>/cubeB`` at the cube
+centres, aligned with the module frame. Parts joined by a joint or docked face to face never
+collide (listed as ``<exclude>``); every other pair of robot parts does, and a contact sensor
+reports the deepest one. ``<custom>`` carries ``roombots_physics_model`` (PHYSICS_MODEL_VERSION).
 """
 
 from __future__ import annotations
@@ -20,7 +22,8 @@ import numpy as np
 
 from roombots.lattice.cells import CELL_EDGE_M
 from roombots.physics.geometry import hemisphere_vertices_m, mesh_name
-from roombots.physics.options import PhysicsOptions
+from roombots.physics.options import PHYSICS_MODEL_VERSION, PhysicsOptions
+from roombots.physics.servo import GEARBOX_SUFFIX, Servo, dcmotor_attributes, gearbox_attributes
 from roombots.robot.assembly import Assembly
 from roombots.robot.description import RobotDescription
 from roombots.robot.loader import validate
@@ -29,6 +32,7 @@ from roombots.robot.module import CUBE_CENTRE, CUBE_OF, DIAGONAL_SIDE, JOINTS
 ROOT_JOINT = "root"
 COLLISION_SENSOR = "self_collision"
 COM_SENSOR = "com"
+VERSION_FIELD = "roombots_physics_model"
 PALETTE = ((0.85, 0.33, 0.10), (0.00, 0.45, 0.74), (0.47, 0.67, 0.19), (0.93, 0.69, 0.13),
            (0.49, 0.18, 0.56), (0.30, 0.75, 0.93), (0.64, 0.08, 0.18), (0.5, 0.5, 0.5))
 
@@ -111,8 +115,11 @@ def build_mjcf(desc: RobotDescription, options: PhysicsOptions | None = None) ->
 
     mj = ET.Element("mujoco", model=desc.name)
     ET.SubElement(mj, "compiler", angle="radian", autolimits="true")
+    custom = ET.SubElement(mj, "custom")
+    ET.SubElement(custom, "numeric", name=VERSION_FIELD, data=str(PHYSICS_MODEL_VERSION))
     option = ET.SubElement(mj, "option", timestep=repr(opt.timestep_s), integrator=opt.integrator,
-                           gravity=_f((0, 0, -opt.gravity_m_s2)), cone="pyramidal")
+                           gravity=_f((0, 0, -opt.gravity_m_s2)), cone=opt.cone,
+                           impratio=repr(opt.impratio))
     # A diverging simulation must stay visible (NaN), not be silently reset to qpos0.
     ET.SubElement(option, "flag", autoreset="disable")
     visual = ET.SubElement(mj, "visual")
@@ -124,7 +131,8 @@ def build_mjcf(desc: RobotDescription, options: PhysicsOptions | None = None) ->
                       vertex=_f(hemisphere_vertices_m(side, opt.mesh_directions).ravel()))
     ET.SubElement(asset, "texture", name="grid", type="2d", builtin="checker", width="512",
                   height="512", rgb1="0.82 0.82 0.80", rgb2="0.70 0.70 0.68")
-    ET.SubElement(asset, "material", name="floor", texture="grid", texrepeat=_f((1, 1)),
+    # One checker square per lattice cell (110 mm): the structured floor's grid, visible as markers.
+    ET.SubElement(asset, "material", name="floor", texture="grid", texrepeat=_f((1 / (2 * CELL_EDGE_M),) * 2),
                   texuniform="true", reflectance="0.05")
     ET.SubElement(asset, "texture", name="sky", type="skybox", builtin="gradient",
                   rgb1="0.95 0.96 0.98", rgb2="0.75 0.80 0.88", width="256", height="256")
@@ -132,9 +140,9 @@ def build_mjcf(desc: RobotDescription, options: PhysicsOptions | None = None) ->
     world = ET.SubElement(mj, "worldbody")
     ET.SubElement(world, "light", name="sun", pos="0 0 4", dir="0 0.3 -1", directional="true",
                   diffuse="0.8 0.8 0.8", castshadow="true")
-    ET.SubElement(world, "geom", name="floor", type="plane", size=_f((opt.floor_size_m,) * 2 + (0.05,)),
-                  material="floor", friction=_f((opt.floor_friction, 0.005, 0.0001)),
-                  contype="1", conaffinity="1")
+    ET.SubElement(world, "geom", {"name": "floor", "type": "plane", "size": _f((opt.floor_size_m,) * 2 + (0.05,)),
+                                  "material": "floor", "contype": "1", "conaffinity": "1",
+                                  **_contact_attributes(opt, opt.floor_friction)})
     ET.SubElement(world, "camera", name="track", mode="targetbodycom", target=root_name,
                   pos="0.9 -1.2 0.8")
 
@@ -155,10 +163,11 @@ def build_mjcf(desc: RobotDescription, options: PhysicsOptions | None = None) ->
         if edge.joint is not None:
             spec = joint_spec[edge.joint.split("/")[1]]
             axis = np.array(spec.unit_axis) * (-1.0 if edge.reversed_joint else 1.0)
+            servo = Servo.of(edge.joint, opt)
             ET.SubElement(body, "joint", name=edge.joint, type="hinge",
                           pos=_f(np.array(spec.pivot) * CELL_EDGE_M), axis=_f(axis),
-                          ref=repr(desc.initial_angle(edge.joint)), armature=repr(opt.armature_kg_m2),
-                          damping=repr(opt.damping_nm_s_per_rad(spec.torque_limit_nm, spec.speed_limit_rad_s)))
+                          ref=repr(desc.initial_angle(edge.joint)), armature=repr(servo.armature_kg_m2),
+                          damping=repr(servo.lock_damping_nm_s_per_rad))
         _hemisphere_geoms(body, edge.child, modules, opt)
 
     _contacts(mj, desc, assembly)
@@ -174,9 +183,9 @@ def _hemisphere_geoms(body: ET.Element, name: str, modules: dict[str, int], opt:
     centre = np.array(CUBE_CENTRE[CUBE_OF[hemi]], dtype=float) * CELL_EDGE_M
     shade = 1.0 if hemi.startswith("outer") else 0.75
     rgba = tuple(c * shade for c in PALETTE[modules[module] % len(PALETTE)]) + (1.0,)
-    ET.SubElement(body, "geom", name=name, type="mesh", mesh=mesh_name(DIAGONAL_SIDE[hemi]),
-                  pos=_f(centre), mass=repr(1.4 / 4), rgba=_f(rgba),
-                  friction=_f((opt.module_friction, 0.005, 0.0001)), contype="1", conaffinity="1")
+    ET.SubElement(body, "geom", {"name": name, "type": "mesh", "mesh": mesh_name(DIAGONAL_SIDE[hemi]),
+                                 "pos": _f(centre), "mass": repr(1.4 / 4), "rgba": _f(rgba), "contype": "1",
+                                 "conaffinity": "1", **_contact_attributes(opt, opt.module_friction)})
     if hemi == "outer0":
         ET.SubElement(body, "site", name=f"{module}/cubeA", pos="0 0 0", size="0.01")
     if hemi == "outer1":
@@ -207,13 +216,20 @@ def _equalities(mj: ET.Element, assembly: Assembly, poses_m: dict[str, np.ndarra
                       relpose=_f(np.concatenate([rel[:3, 3], _quat(rel[:3, :3])])))
 
 
+def _contact_attributes(opt: PhysicsOptions, friction: float) -> dict[str, str]:
+    """friction (sliding, torsional, rolling), solref and solimp of a contacting geom."""
+    return {"friction": _f((friction, opt.torsional_friction_m, opt.rolling_friction_m)),
+            "solref": _f((opt.contact_timeconst_s, opt.contact_dampratio)), "solimp": _f(opt.contact_impedance)}
+
+
 def _actuators(mj: ET.Element, desc: RobotDescription, opt: PhysicsOptions) -> None:
+    """Servos first (controls 0 .. n-1, position targets), then the inert gearbox elements."""
     act = ET.SubElement(mj, "actuator")
-    spec = {j.name: j for j in JOINTS}
     for joint in desc.joints:
-        s = spec[joint.split("/")[1]]
-        ET.SubElement(act, "position", name=joint, joint=joint, kp=repr(opt.servo_kp_nm_per_rad),
-                      forcerange=_f((-s.torque_limit_nm, s.torque_limit_nm)))
+        ET.SubElement(act, "dcmotor", {"name": joint, "joint": joint, **dcmotor_attributes(Servo.of(joint, opt))})
+    for joint in desc.joints:
+        ET.SubElement(act, "general", {"name": joint + GEARBOX_SUFFIX, "joint": joint,
+                                       **gearbox_attributes(Servo.of(joint, opt))})
 
 
 def _sensors(mj: ET.Element, root_name: str, opt: PhysicsOptions) -> None:

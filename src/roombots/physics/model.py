@@ -8,8 +8,9 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from roombots.physics.mjcf import COLLISION_SENSOR, COM_SENSOR, ROOT_JOINT, build_mjcf
+from roombots.physics.mjcf import COLLISION_SENSOR, COM_SENSOR, ROOT_JOINT, VERSION_FIELD, build_mjcf
 from roombots.physics.options import PhysicsOptions
+from roombots.physics.servo import GEARBOX_SUFFIX
 from roombots.robot.description import RobotDescription
 from roombots.robot.solid import PENETRATION_TOLERANCE_M
 
@@ -45,17 +46,37 @@ class RobotModel:
         return int(self.model.jnt_dofadr[self.model.joint(joint).id])
 
     def actuator_index(self, joint: str) -> int:
-        """Index of the servo of a joint in ``ctrl``."""
+        """Index of the servo of a joint in ``ctrl`` (its position target, rad)."""
         return int(self.model.actuator(joint).id)
+
+    def gearbox_index(self, joint: str) -> int:
+        """Index of the gearbox element of a joint in ``actuator_force`` (its ``ctrl`` is inert)."""
+        return int(self.model.actuator(joint + GEARBOX_SUFFIX).id)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
-        """All hinge names in actuator order."""
+        """All hinge names in servo order."""
         return self.description.joints
 
+    @property
+    def physics_model_version(self) -> int:
+        """PHYSICS_MODEL_VERSION of the compiled model (from its ``<custom>`` field)."""
+        return int(self.model.numeric(VERSION_FIELD).data[0])
+
+    def ctrl_of(self, targets: np.ndarray) -> np.ndarray:
+        """Full control vector(s) ``(..., nu)`` from servo targets ``(..., n_joints)`` (rad).
+
+        Controls ``0 .. n-1`` are the servo targets, ``n .. 2n-1`` the gearbox elements' inert
+        inputs (0).
+        """
+        targets = np.asarray(targets, dtype=float)
+        out = np.zeros(targets.shape[:-1] + (self.model.nu,))
+        out[..., :len(self.joint_names)] = targets
+        return out
+
     def initial_ctrl(self) -> np.ndarray:
-        """Servo targets holding the initial pose."""
-        return np.array([self.description.initial_angle(j) for j in self.joint_names])
+        """The full control vector (``nu``) whose servo targets hold the initial pose."""
+        return self.ctrl_of(np.array([self.description.initial_angle(j) for j in self.joint_names]))
 
     def com_sensor_slice(self) -> slice:
         """Where the robot's centre of mass lies in ``sensordata``."""

@@ -14,6 +14,7 @@ import numpy as np
 
 from roombots.cpg import CpgTopology, Network, gait_network, mode_codes, simulate
 from roombots.cpg.fast.jit import Backend, njit, use_numba
+from roombots.physics.servo import control_count
 from roombots.robot.assembly import actuated_neighbours
 from roombots.robot.description import RobotDescription
 from roombots.robot.module import JOINT_BY_NAME
@@ -118,11 +119,13 @@ class GaitController:
                          for j in self.description.joints])
 
     def controls(self, gaits: Sequence[Gait], *, fast: bool = True, backend: Backend = "auto") -> np.ndarray:
-        """Servo targets of every joint at every step: (batch, steps, n_joints), rad.
+        """The model's controls at every step: (batch, steps, nu), servo targets in rad.
 
-        Step k applies theta(t_k) of the CPG (t_k = k dt) to the actuated joints, slewed at the
-        speed limit; the other joints hold their initial angle (the slew leaves them there, so
-        only the actuated joints are slewed). ``fast=False`` integrates the CPG on the general
+        Columns ``0 .. n-1`` are the servo targets of all joints (description order), columns
+        ``n .. 2n-1`` the inert inputs of the gearbox elements (0; docs/physics.md). Step k
+        applies theta(t_k) of the CPG (t_k = k dt) to the actuated joints, slewed at the speed
+        limit; the other joints hold their initial angle (the slew leaves them there, so only the
+        actuated joints are slewed). ``fast=False`` integrates the CPG on the general
         step-by-step path instead of the fast one (equal to round-off; see roombots.cpg.fast.path);
         ``backend`` picks the compiled (``"numba"``) or numpy loops of the fast path and the slew.
         """
@@ -132,8 +135,8 @@ class GaitController:
         joints = self.description.joints
         initial = np.array([self.description.initial_angle(j) for j in joints])
         columns = [joints.index(j) for j in self.description.actuated]
-        targets = np.empty((len(gaits), s.steps, len(joints)))
-        targets[...] = initial
+        targets = np.zeros((len(gaits), s.steps, control_count(len(joints))))
+        targets[:, :, :len(joints)] = initial
         targets[:, :, columns] = slew_limit(traj.theta, initial[columns], self.max_step()[columns],
                                                  backend=backend)
         return targets

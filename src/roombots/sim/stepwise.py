@@ -104,7 +104,7 @@ def evaluate_stepwise(engine: GaitEngine, gaits: Sequence[Gait], feedback: Feedb
     runner = CpgRunner(ctl.network(gaits), feedback=feedback)
     joints = ctl.description.joints
     columns = np.array([joints.index(j) for j in ctl.description.actuated], dtype=np.int64)
-    initial = engine.robot.initial_ctrl()
+    initial = engine.robot.initial_ctrl()[:len(joints)]  # servo targets (the gearbox inputs stay 0)
     max_step = ctl.max_step()
     init_state = engine.initial_state()
     datas = [mujoco.MjData(m) for _ in range(batch)]
@@ -131,7 +131,7 @@ def evaluate_stepwise(engine: GaitEngine, gaits: Sequence[Gait], feedback: Feedb
         current = slew_step(target, current, max_step)
         for b, d in enumerate(datas):
             if live[b]:
-                d.ctrl[:] = current[b]
+                d.ctrl[:len(joints)] = current[b]
                 mujoco.mj_step2(m, d)
             mujoco.mj_getState(m, d, state[b, k], STATE_SPEC)
             sensordata[b, k] = d.sensordata
