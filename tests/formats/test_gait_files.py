@@ -120,8 +120,6 @@ def test_unreadable_input_is_one_line(workdir: Path, content: bytes, entry: str)
     assert error_line(_eval(workdir)) == f"{workdir}: file: is a directory, not a file"
 
 
-@pytest.mark.xfail(reason="reported: cli/common.gait_for_robot prints the MuJoCo-version warning before "
-                          "the gait is checked against the robot, so a refusal can take two lines")
 def test_version_warning_and_refusal_are_one_line(workdir: Path) -> None:
     doc = copy.deepcopy(BASE)
     doc["evaluation"]["mujoco_version"] = "0.0"
@@ -136,7 +134,7 @@ def _fuzz(workdir: Path, content: bytes) -> None:
     path.write_bytes(content)
     outcome = _eval(path)
     event(f"exit {outcome.code}")
-    assert_contract(outcome, warnings=True)  # see the xfail above
+    assert_contract(outcome, warnings=True)
 
 
 FUZZ = file_bytes(BASE, dump_json)

@@ -41,12 +41,14 @@ def gait_for_robot(robot: str, gait: Path) -> tuple[RobotDescription, GaitFile]:
     import mujoco
 
     from roombots.robot.loader import load_robot
+    from roombots.sim.controller import GaitController
     from roombots.sim.gait import load_gait
 
     desc = load_robot(robot)
     gf = load_gait(gait)
     if gf.gait.robot != desc.name:
         raise GaitError(f"{gait}: robot: the gait is for {gf.gait.robot!r}, not {desc.name!r}")
+    GaitController.build(desc, gf.settings).check(gf.gait, source=str(gait))  # refuse before any warning
     if gf.settings.mujoco_version != mujoco.__version__:
         err_console.print(f"warning: gait evaluated with MuJoCo {gf.settings.mujoco_version}, "
                           f"this is {mujoco.__version__}")

@@ -106,7 +106,9 @@ def build_cmd(goal: GoalArg, kind: Kind,
               seed: Annotated[int, typer.Option(help="Random seed of the run (clocks, jitter).")] = 0,
               strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
               metamodules: Annotated[int | None, typer.Option(help="Start metamodules (spares allowed).")] = None,
-              coordination: Annotated[str, typer.Option(help="none (the paper's controllers) or reserve.")] = "none",
+              coordination: Annotated[str, typer.Option(help="reserve (a move waits for the grants of every "
+                                                          "metamodule in range) or none (the paper's "
+                                                          "controllers).")] = "reserve",
               trace: Annotated[Path | None, typer.Option(help="Write the JSON-lines trace here.")] = None,
               budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Plan a goal, lay the metamodules out on the floor and assemble it."""
@@ -131,18 +133,19 @@ def reshape_cmd(source: Annotated[str, typer.Argument(metavar="FROM", help="The 
                 kind: Kind, seed: Annotated[int, typer.Option(help="Random seed of the runs.")] = 0,
                 strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
                 scratch: Annotated[bool, typer.Option(help="Also build TO from scratch, to compare.")] = True,
+                coordination: Annotated[str, typer.Option(help="reserve or none (as for build).")] = "reserve",
                 budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Turn a standing FROM into TO: which metamodules stay, which leave, which come."""
     from roombots.furniture.library import load_goal
     from roombots.furniture.plan import precheck
     from roombots.furniture.reshape import ReshapeOptions, reshape
 
-    t, strat, opts = _kind(kind), _strategy(strategy), _plan_options(budget)
+    t, strat, opts, mode = _kind(kind), _strategy(strategy), _plan_options(budget), _coordination(coordination)
     a, b = load_goal(source), load_goal(target)
     precheck(a, t, opts)
     precheck(b, t, opts)
     result = reshape(a, b, t, _tables(cache_dir), ReshapeOptions(seed=seed, strategy=strat, scratch=scratch,
-                                                                 plan=opts))
+                                                                 coordination=mode, plan=opts))
     doc = result.to_json()
     emit(doc, result.summary(), as_json=as_json)
 

@@ -102,6 +102,7 @@ class OrderSearch:
                                                         p.index))
         self.stats = SearchStats()
         self._reach: dict[tuple[int, int], Witness | None] = {}
+        self._diagnosing = False
         self._firsts: list[int] = []
         self._not_first: set[int] = set()
         self._bits = np.array([1 << i for i in range(len(self.cells))], dtype=object)
@@ -123,7 +124,7 @@ class OrderSearch:
             self.stats.memo_hits += 1
             return self._reach[key]
         self.stats.checks += 1
-        if self.stats.checks > self.options.max_checks:
+        if self.stats.checks > self.options.max_checks and not self._diagnosing:
             self.stats.exhausted = True
             raise Budget
         rest = structure & ~piece.mask
@@ -210,6 +211,7 @@ class OrderSearch:
         built = self.base
         forward = self.order[::-1]
         grown = True
+        self._diagnosing = True  # past the budget: at most one pass over the placements per metamodule
         while grown:
             grown = False
             for piece in forward:
@@ -220,6 +222,7 @@ class OrderSearch:
                     continue
                 built, grown = after, True
                 break
+        self._diagnosing = False
         return built
 
 

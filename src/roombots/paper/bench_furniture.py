@@ -1,9 +1,9 @@
 """``roombots bench furniture``: planning time against goal size, 4 to 64 metamodules.
 
-The goals are *stages*: ``nx`` x ``ny`` library stools side by side (a stool is a 4 x 2 seat
-33 cm high on two pairs of legs, 4 metamodules), ``4 nx ny`` metamodules, so that every size is
-the same kind of furniture and the growth of the planner's work can be seen: 1 x 1 (4), 2 x 1
-(8), 2 x 2 (16), 4 x 2 (32), 4 x 4 (64 metamodules, 256 cells). Each row is one plan from
+The goals are *benches* of k library stools side by side along x (a stool is a 4 x 2 seat 33 cm
+high on two pairs of legs, 4 metamodules; the library bench is k = 2), ``4 k`` metamodules, so
+that every size is the same kind of furniture and the growth of the planner's work can be seen:
+k = 1, 2, 4, 8, 16 (4 to 64 metamodules, 256 cells, 7 m long). Each row is one plan from
 scratch (refusal checks, placements, search, and the ``recipe_check`` proof), timed on the
 wall clock after the type's look-up tables are built (reported separately, once).
 """
@@ -23,8 +23,8 @@ from roombots.lattice.cells import Cell
 from roombots.reconfig.planning.planner import Tables
 from roombots.robot.metamodule import MetamoduleType
 
-STAGES: dict[int, tuple[int, int]] = {4: (1, 1), 8: (2, 1), 16: (2, 2), 32: (4, 2), 64: (4, 4)}
-"""Metamodules -> stools along x and along y."""
+STAGES: dict[int, int] = {4: 1, 8: 2, 16: 4, 32: 8, 64: 16}
+"""Metamodules -> stools side by side."""
 
 
 def bench_sizes(text: str) -> list[int]:
@@ -40,11 +40,11 @@ def bench_sizes(text: str) -> list[int]:
 
 
 def stage(metamodules: int) -> Goal:
-    """The stage of ``metamodules`` (a key of ``STAGES``): stools side by side."""
-    nx, ny = STAGES[metamodules]
+    """The bench of ``metamodules`` (a key of ``STAGES``): stools side by side along x."""
+    k = STAGES[metamodules]
     stool = load_goal("stool").cells
-    cells: list[Cell] = [(x + 4 * i, y + 2 * j, z) for i in range(nx) for j in range(ny) for x, y, z in stool]
-    return goal_from_cells(f"stage-{metamodules}", cells, f"{nx} x {ny} stools side by side")
+    cells: list[Cell] = [(x + 4 * i, y, z) for i in range(k) for x, y, z in stool]
+    return goal_from_cells(f"bench-{metamodules}", cells, f"{k} stools side by side")
 
 
 def bench(tables: Tables, kind: MetamoduleType, sizes: list[int],
