@@ -1,7 +1,8 @@
 """The paper's budget (50 particles x 100 iterations, 12 s gaits) on PER and quad6.
 
-Runs per robot, in this order: hybrid PSO in the fully hybrid mode with 3 seeds; with 1 seed
-each, hybrid PSO in the other three modes, then CatCMAwM and random search (fully hybrid). Seeds are those of
+Runs per robot: 3 seeds of every mode and baseline (issue plan: pure oscillation, pure rotation,
+CatCMAwM, random search first, as they do not use the hybrid outer layer; then hybrid-rotation and
+the fully hybrid PSO). Seeds are those of
 ``roombots reproduce fig10`` (run r: ``run_seed(root, r)``), so the hybrid runs are Fig. 10's
 first runs. Everything is stored in one experiment database and resumed across sessions; stop
 any time (SIGTERM or Ctrl-C in a terminal, --minutes: a run loses at most its current
@@ -46,16 +47,20 @@ def default_db() -> Path:
 
 
 def plan(particles: int, iterations: int, duration_s: float, root: int) -> list[RunSpec]:
-    """The benchmark's runs, in the order they are run."""
+    """The benchmark's runs, in the order they are run: 3 seeds of every mode and baseline per
+    robot. The runs that do not use the hybrid outer layer come first (pure oscillation, pure
+    rotation, CatCMAwM, random search), so a change of the outer layer leaves them valid; then
+    hybrid-rotation and the fully hybrid PSO."""
     specs = []
     for robot in ROBOTS:
         def run(mode: str, seed: int, optimizer: str = "hybrid-pso", robot: str = robot) -> RunSpec:
             return RunSpec(robot=robot, mode=mode, seed=seed, optimizer=optimizer, particles=particles,
                            iterations=iterations, duration_s=duration_s)
 
-        specs += [run("hybrid", run_seed(root, r)) for r in range(3)]
-        specs += [run(m, run_seed(root, 0)) for m in ("rotation", "hybrid-rotation", "oscillation")]
-        specs += [run("hybrid", run_seed(root, 0), o) for o in ("catcma", "random")]
+        seeds = [run_seed(root, r) for r in range(3)]
+        specs += [run(m, s) for m in ("oscillation", "rotation") for s in seeds]
+        specs += [run("hybrid", s, o) for o in ("catcma", "random") for s in seeds]
+        specs += [run(m, s) for m in ("hybrid-rotation", "hybrid") for s in seeds]
     return specs
 
 
@@ -113,19 +118,26 @@ def progress_by_robot(rows: list[dict[str, Any]]) -> dict[str, dict[str, float]]
 
 def hybrid_claim(rows: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
     """The paper's claim, "fully hybrid is never worse than the other modes on average", per
-    robot and restricted mode (finished runs only): the mean best speed of the fully hybrid PSO's
-    seeds against the mode's run (one seed here), and the same seed's hybrid run beside it."""
+    robot and restricted mode or baseline (finished runs only): the mean best speed of the fully
+    hybrid PSO's seeds against the mean best speed of that mode's or baseline's seeds."""
     out: dict[str, dict[str, Any]] = {}
     for robot in ROBOTS:
-        hybrid = {r["seed"]: r["best_m_s"] for r in rows
-                  if r["robot"] == robot and r["mode"] == "hybrid" and r["optimizer"] == "hybrid-pso" and r["done"]}
-        for r in rows:
-            if r["robot"] != robot or r["mode"] == "hybrid" or not r["done"] or not hybrid:
+        done = [r for r in rows if r["robot"] == robot and r["done"]]
+        hybrid = [r["best_m_s"] for r in done if r["mode"] == "hybrid" and r["optimizer"] == "hybrid-pso"]
+        if not hybrid:
+            continue
+        groups: dict[str, list[float]] = {}
+        for r in done:
+            if r["mode"] == "hybrid" and r["optimizer"] == "hybrid-pso":
                 continue
-            mean = sum(hybrid.values()) / len(hybrid)
-            out[f"{robot} {r['mode']}"] = {"hybrid_mean_m_s": mean, "hybrid_seeds": len(hybrid),
-                                           "hybrid_same_seed_m_s": hybrid.get(r["seed"]),
-                                           "mode_m_s": r["best_m_s"], "hybrid_not_worse": mean >= r["best_m_s"]}
+            label = r["mode"] if r["optimizer"] == "hybrid-pso" else r["optimizer"]
+            groups.setdefault(label, []).append(r["best_m_s"])
+        mean = sum(hybrid) / len(hybrid)
+        for label, speeds in groups.items():
+            other = sum(speeds) / len(speeds)
+            out[f"{robot} {label}"] = {"hybrid_mean_m_s": mean, "hybrid_seeds": len(hybrid),
+                                       "mode_mean_m_s": other, "mode_seeds": len(speeds),
+                                       "hybrid_not_worse": mean >= other}
     return out
 
 
@@ -164,7 +176,7 @@ def print_report(doc: dict[str, Any]) -> None:
     for key, c in doc["hybrid_claim"].items():
         verdict = "holds" if c["hybrid_not_worse"] else "FAILS"
         print(f"fully hybrid never worse than {key}: hybrid mean of {c['hybrid_seeds']} seeds "
-              f"{cm(c['hybrid_mean_m_s'])} (same seed {cm(c['hybrid_same_seed_m_s'])}) vs {cm(c['mode_m_s'])} cm/s, "
+              f"{cm(c['hybrid_mean_m_s'])} vs mean of {c['mode_seeds']} seeds {cm(c['mode_mean_m_s'])} cm/s, "
               f"{verdict}")
     print(f"paper: PER oscillation 11 cm/s, quad6 hybrid 33 cm/s; walking at most "
           f"{100 * PAPER_WALKING_MAX_M_S:.0f} cm/s (quad6)")
@@ -188,7 +200,7 @@ def print_markdown(doc: dict[str, Any]) -> None:
     for key, c in doc["hybrid_claim"].items():
         verdict = "holds" if c["hybrid_not_worse"] else "does not hold"
         print(f"- fully hybrid vs {key}: mean of {c['hybrid_seeds']} hybrid seeds {cm(c['hybrid_mean_m_s'])} cm/s "
-              f"(same seed {cm(c['hybrid_same_seed_m_s'])}) vs {cm(c['mode_m_s'])} cm/s: {verdict}")
+              f"vs mean of {c['mode_seeds']} seeds {cm(c['mode_mean_m_s'])} cm/s: {verdict}")
 
 
 def run_all(store: ExperimentStore, specs: list[RunSpec], minutes: float) -> None:

@@ -13,7 +13,6 @@ import pytest
 
 from roombots.errors import RoombotsError
 from roombots.paper.demo import run as demo_run
-from roombots.paper.demo.furniture import furniture_piece
 from roombots.paper.demo.profiles import DEFAULT, FULL, QUICK, DemoProfile
 from roombots.paper.demo.robots import DRIFT_LIMIT_M, stand_still
 
@@ -49,10 +48,15 @@ def test_a_builtin_module_stands_still_and_is_rendered(tmp_path: Path) -> None:
     assert json.loads(json.dumps(check.to_json()))["robot"] == "module"
 
 
-def test_the_furniture_hook_is_skipped_until_filled(tmp_path: Path) -> None:
-    assert furniture_piece(tmp_path, QUICK) is None
+def test_the_furniture_stage_assembles_its_library_piece(tmp_path: Path) -> None:
+    from roombots.furniture.library import load_goal
+
     doc, line = demo_run.furniture_stage(tmp_path, QUICK, lambda _: None)
-    assert doc is None and line.startswith("furniture: skipped")
+    assert doc is not None and doc["success"], line
+    goal = sorted(tuple(c) for c in load_goal("side-table").cells)
+    assert sorted(tuple(c) for c in doc["final_cells"]) == goal  # success means exactly the goal's cells
+    assert line == f"side-table assembled: {doc['moves']} moves, {doc['collisions']} collisions"
+    assert Path(doc["files"]["trace"]).stat().st_size > 0
 
 
 def test_run_demo_logs_each_outcome_and_writes_the_report(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -90,5 +94,5 @@ def test_quick_demo_end_to_end(tmp_path: Path) -> None:
     assert report["hybrid"]["evaluations"] == QUICK.hybrid_particles * QUICK.hybrid_iterations
     assert report["hybrid"]["video_speed_m_s"] == report["hybrid"]["best_speed_m_s"]  # re-simulated exactly
     for outcome in ("robots: 7 of 7 stand still", "random search: best of 8 PER gaits", "hybrid PSO: best",
-                    "cube assembled: ", "furniture: skipped"):
+                    "cube assembled: ", "side-table assembled: "):
         assert outcome in done.stderr, outcome

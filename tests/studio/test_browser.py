@@ -55,6 +55,27 @@ def server(tmp_path_factory: pytest.TempPathFactory):
     s.stop()
 
 
+def _ring(cells: list[tuple[int, ...]], d: int) -> list[tuple[int, int]]:
+    """Floor cells at Chebyshev distance d from the piece's footprint box."""
+    x0, x1 = min(c[0] for c in cells), max(c[0] for c in cells)
+    y0, y1 = min(c[1] for c in cells), max(c[1] for c in cells)
+    return [(x, y) for x in range(x0 - d, x1 + d + 1) for y in range(y0 - d, y1 + d + 1)
+            if max(x0 - x, x - x1, y0 - y, y - y1) == d]
+
+
+def _visible_floor_spot(page: Any, cells: list[tuple[int, ...]]) -> list[int]:
+    """An empty floor cell near the piece whose connector lies on the 3D canvas (the camera frames
+    the piece, so a fixed offset can fall outside the view of a small one)."""
+    for d in (2, 3):
+        for x, y in _ring(cells, d):
+            on_canvas = page.evaluate(
+                f"(() => {{ const [px, py] = window.studio.viewPoint([{x}, {y}, -0.5]);"
+                " const e = document.elementFromPoint(px, py); return !!e && e.tagName === 'CANVAS'; })()")
+            if on_canvas:
+                return [x, y, 0]
+    raise AssertionError("no floor connector near the piece is on the 3D canvas")
+
+
 def test_build_plan_assemble_in_chromium(server: StudioServer, tmp_path: Path) -> None:
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed (pip install '.[test]')")
     url = server.url
@@ -84,7 +105,7 @@ def test_build_plan_assemble_in_chromium(server: StudioServer, tmp_path: Path) -
         assert sorted(tuple(c) for c in page.evaluate("window.studio.state().cells")) == cells
 
         # one cell in 3D: a click on an empty floor connector far from the piece adds it; undo, redo, undo
-        spot = [max(c[0] for c in cells) + 3, max(c[1] for c in cells) + 3, 0]
+        spot = _visible_floor_spot(page, cells)
         px, py = page.evaluate(f"window.studio.viewPoint([{spot[0]}, {spot[1]}, -0.5])")
         page.mouse.click(px, py)
         with_spot = page.evaluate("window.studio.state().cells")

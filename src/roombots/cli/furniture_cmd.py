@@ -106,9 +106,9 @@ def build_cmd(goal: GoalArg, kind: Kind,
               seed: Annotated[int, typer.Option(help="Random seed of the run (clocks, jitter).")] = 0,
               strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
               metamodules: Annotated[int | None, typer.Option(help="Start metamodules (spares allowed).")] = None,
-              coordination: Annotated[str, typer.Option(help="reserve (a move waits for the grants of every "
-                                                          "metamodule in range) or none (the paper's "
-                                                          "controllers).")] = "reserve",
+              coordination: Annotated[str, typer.Option(help="none (the paper's controllers) or reserve (a "
+                                                          "move waits for the grants of every metamodule "
+                                                          "in range).")] = "none",
               trace: Annotated[Path | None, typer.Option(help="Write the JSON-lines trace here.")] = None,
               budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Plan a goal, lay the metamodules out on the floor and assemble it."""
@@ -133,7 +133,7 @@ def reshape_cmd(source: Annotated[str, typer.Argument(metavar="FROM", help="The 
                 kind: Kind, seed: Annotated[int, typer.Option(help="Random seed of the runs.")] = 0,
                 strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
                 scratch: Annotated[bool, typer.Option(help="Also build TO from scratch, to compare.")] = True,
-                coordination: Annotated[str, typer.Option(help="reserve or none (as for build).")] = "reserve",
+                coordination: Annotated[str, typer.Option(help="none or reserve (as for build).")] = "none",
                 budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Turn a standing FROM into TO: which metamodules stay, which leave, which come."""
     from roombots.furniture.library import load_goal

@@ -36,9 +36,10 @@ class BuildOptions:
     """Start metamodules (default: as many as the plan needs)."""
     trace: Path | None = None
     """Write the JSON-lines trace here."""
-    coordination: Coordination = Coordination.RESERVE
-    """The reserve protocol (default, as ``reconfig run``'s: a move starts once every metamodule
-    in range granted its cloud), or the paper's free-running controllers (``NONE``)."""
+    coordination: Coordination = Coordination.NONE
+    """The paper's free-running controllers (default: the controllers the hand-written recipes
+    were measured with, docs/reconfig.md), or the reserve protocol (a move starts once every
+    metamodule in range granted its cloud)."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -11,9 +11,10 @@ numpy indexing. Codes per cell:
 * ``BUILT``: a cell of the structure built so far (``Knowledge.body_cells``);
 * ``SOLID``: outside the world box, a wall or an obstacle (``not World.free``).
 
-The world box is padded with ``SOLID`` cells on every side, so every look-up the test makes
-(clouds reach at most 4 cells from a frame inside the world, sites and ports one more) lands
-inside the array; anything further out is clipped onto the padding, which is solid as well.
+The world box is padded with ``PAD`` solid cells on every side, so every look-up the test makes
+(frames at most 4 cells from a world cell, clouds and configurations at most 4 cells from a
+frame, ports one more) lands inside the array; look-ups go through flat indices, clipped to the
+array as a guard.
 """
 
 from __future__ import annotations

@@ -166,8 +166,8 @@ def plan(goal: Goal, kind: MetamoduleType, tables: Tables, options: PlanOptions 
     total = SearchStats()
     for tier in tiers(kind):
         budget = opts.search if tier.final else replace(
-            opts.search, max_states=PREFERENCE_STATES + 3 * goal.metamodules,
-            max_checks=PREFERENCE_CHECKS + 40 * goal.metamodules)
+            opts.search, max_states=min(opts.search.max_states, PREFERENCE_STATES + 3 * goal.metamodules),
+            max_checks=min(opts.search.max_checks, PREFERENCE_CHECKS + 40 * goal.metamodules))
         search = OrderSearch(arrays, world, goal.cells, pieces, budget, fixed, direct=tier.direct,
                              floor=tier.floor, entry=not tier.final)
         t0 = time.perf_counter()

@@ -29,7 +29,7 @@ from roombots.reconfig.grid.world import World
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import Shape
 
-REFUSAL_TILING_BUDGET = 200_000
+REFUSAL_TILING_BUDGET = 50_000
 """Nodes of the up-front tiling question (past it the question is left to the search)."""
 
 

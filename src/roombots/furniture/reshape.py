@@ -49,7 +49,7 @@ class ReshapeOptions:
     seed: int = 0
     """Seed of the distributed phase (and of the build from scratch)."""
     strategy: Strategy = Strategy.SLOPE
-    coordination: Coordination = Coordination.RESERVE
+    coordination: Coordination = Coordination.NONE
     """As ``BuildOptions.coordination``."""
     scratch: bool = True
     """Also build TO from scratch with the same seed and strategy, to compare."""

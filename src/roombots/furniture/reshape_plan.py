@@ -11,7 +11,7 @@ world around both with room for a start row. The plan:
 3. *Leave*: the other placements leave one at a time (``leaving.leave``: unfold and step off,
    the reverse of an arrival and a fold, then walk off a few steps), a metamodule never before
    one latched into it, each with the ones still standing as the structure and the ones
-   already parked as obstacles (full cells), never standing in a cell TO still needs; a
+   already parked as obstacles (full cells), never stopping in a cell TO still needs; a
    depth-first search over orders, the last-built first.
 4. *Come*: TO's plan with the staying placements already standing (``plan.plan`` with
    ``initial``): its other seeds are filled by the freed metamodules, then by metamodules from
@@ -101,12 +101,14 @@ def stay_sets(order: Sequence[Placement], target: set[Cell]) -> list[list[Placem
 
 
 def leaving_order(test: FillTest, standing: Sequence[Placement], leavers: Sequence[Placement],
-                  reserved: set[Cell]) -> list[tuple[Placement, Leaving]] | None:
-    """An order in which ``leavers`` leave the structure ``standing`` (which holds them), or None."""
+                  reserved: set[Cell], needed: int) -> list[tuple[Placement, Leaving]] | None:
+    """An order in which ``leavers`` leave the structure ``standing`` (which holds them), or None.
+    The last ``needed`` to leave come back to fill seeds; the first ones are spares and walk
+    farther off (``leaving.SPARE_CLEAR_CELLS``)."""
     occ = test.occ
     index = {c: i for i, c in enumerate(occ.goal_cells)}
-    reserved_mask = np.zeros(len(index), dtype=bool)
-    reserved_mask[[index[c] for c in reserved if c in index]] = True
+    nothing = np.zeros(len(index), dtype=bool)
+    avoid = frozenset(reserved)
     tries = [0]
     away = np.array(occ.goal_cells, dtype=np.int64)
 
@@ -125,11 +127,12 @@ def leaving_order(test: FillTest, standing: Sequence[Placement], leavers: Sequen
             built[[index[c] for q in up if q is not p for c in q.cells]] = True
             own[[index[c] for c in p.cells]] = True
             occ.reset()
-            occ.set_state(built, own, reserved_mask)
+            occ.set_state(built, own, nothing)
             for cells in parked:
                 occ.mark(cells, SOLID)
             test.reset()
-            how = leave(test, p.foot, dict(p.goals), away)
+            spare = len(leavers) - len(left) < len(leavers) - needed
+            how = leave(test, p.foot, dict(p.goals), away, avoid, spare=spare)
             if how is None:
                 continue
             frame, config = how.final
@@ -158,7 +161,8 @@ def plan_reshape(a: Goal, b: Goal, kind: MetamoduleType, tables: Tables,
         leavers = [p for p in order if p not in stays]
         kept = {c for p in stays for c in p.cells}
         reserved = set(gb.cells) - kept
-        how = leaving_order(test, order, leavers, reserved)
+        needed = gb.metamodules - len(stays)
+        how = leaving_order(test, order, leavers, reserved, needed)
         if how is None:
             continue
         try:

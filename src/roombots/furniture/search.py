@@ -10,16 +10,20 @@ reverse.
 
 Exhaustive: every structure met is searched over every placement (all decompositions into
 shapes of the type, every foot site) before it is declared dead, and dead structures are
-remembered, so the search visits each structure at most once. Two necessary conditions prune
-before the reachability test: every face-connected part of the rest touches the floor or a wall
-(or the initial structure), and the rest splits into placements (``tiling.Tiler``). The
+remembered, so the search visits each structure at most once. Necessary conditions prune before
+the reachability test: every face-connected part of the rest touches the floor or a wall (or the
+initial structure), the rest splits into placements (``tiling.Tiler``), and a structure holds a
+placement that can go in first (``has_first``). The
 reachability of P depends only on the goal cells within ``radius`` of its foot, so its result
 is memoised on (P, the structure's cells there) and shared between structures. Candidates are
-tried highest first, then nearest the start side (the last metamodules go in on top and on the
-side the others come from), then by index: the result is deterministic.
+tried by height (top cell, z) plus nearness to the start side (mean cell coordinate along
+``start_side``), largest first, then highest, then by index: the last metamodules go in on top
+and on the side the others come from, so the first ones are built low and far, and walkers do
+not have to go round what stands. Deterministic. Within a structure, placements with an arrival
+from the floor are tried before those reached from the structure only.
 
-Budget (``SearchOptions``): at most ``max_states`` structures expanded; past it the search stops
-and the refusal says so.
+Budget (``SearchOptions``): at most ``max_states`` structures expanded and ``max_checks``
+reachability tests; past either the search stops and the refusal says so.
 """
 
 from __future__ import annotations
@@ -98,8 +102,8 @@ class OrderSearch:
                          if max(abs(d[0] - c[0]), abs(d[1] - c[1]), abs(d[2] - c[2])) <= radius)
                      for c in self.cells]
         sx, sy = options.start_side
-        self.order = sorted(self.pieces, key=lambda p: (-p.top, -sum(sx * c[0] + sy * c[1] for c in p.cells),
-                                                        p.index))
+        self.order = sorted(self.pieces, key=lambda p: (-(p.top + sum(sx * c[0] + sy * c[1] for c in p.cells) / 4),
+                                                        -p.top, p.index))
         self.stats = SearchStats()
         self._reach: dict[tuple[int, int], Witness | None] = {}
         self._diagnosing = False

@@ -15,6 +15,7 @@ from roombots._lazy import lazy_face
 
 if TYPE_CHECKING:
     from roombots.paper.bench_eval import measure_eval
+    from roombots.paper.bench_furniture import bench_sizes
     from roombots.paper.bench_reconfig import bench, bench_recipe, parse_counts
     from roombots.paper.figure6 import panel_data, reproduce_figure6
     from roombots.paper.figure7 import draw_figure7, figure7_network, reproduce_figure7
@@ -65,6 +66,7 @@ __all__ = [
     "ReconfigRunOptions",
     "bench",
     "bench_recipe",
+    "bench_sizes",
     "cloud_report",
     "cloud_tables",
     "draw_fig10",
@@ -97,6 +99,7 @@ __all__ = [
 
 __getattr__, __dir__ = lazy_face(__name__, {
     "bench_eval": ("measure_eval",),
+    "bench_furniture": ("bench_sizes",),
     "bench_reconfig": ("bench", "bench_recipe", "parse_counts"),
     "figure10": (
         "FIG10_MODES", "FIG10_ROBOTS", "Fig10Options", "PAPER_BEST_M_S", "PAPER_WALKING_MAX_M_S", "draw_fig10",

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from roombots.sim.fidelity import TimestepCheck, timestep_check
     from roombots.sim.fitness import GaitResult
     from roombots.sim.gait import Gait, GaitFile, load_gait, parse_gait
+    from roombots.sim.robustness import RobustnessReport, robustness_report
     from roombots.sim.settings import EvaluationSettings
     from roombots.sim.stepwise import evaluate_stepwise
 
@@ -30,12 +31,14 @@ __all__ = [
     "GaitFile",
     "GaitResult",
     "LocalExecutor",
+    "RobustnessReport",
     "STATE_SPEC",
     "TimestepCheck",
     "evaluate_stepwise",
     "load_gait",
     "make_executor",
     "parse_gait",
+    "robustness_report",
     "slew_limit",
     "timestep_check",
 ]
@@ -47,6 +50,7 @@ __getattr__, __dir__ = lazy_face(__name__, {
     "fidelity": ("TimestepCheck", "timestep_check"),
     "fitness": ("GaitResult",),
     "gait": ("Gait", "GaitFile", "load_gait", "parse_gait"),
+    "robustness": ("RobustnessReport", "robustness_report"),
     "settings": ("EvaluationSettings",),
     "stepwise": ("evaluate_stepwise",),
 })

@@ -1,9 +1,9 @@
-"""Demo stage 5 (HOOK): one furniture piece assembled by the furniture planner.
+"""Demo stage 5: one library piece planned by the furniture planner and assembled.
 
-``roombots.furniture`` (the furniture planner) is not part of the demo yet. When it lands, its
-engineer fills in :func:`furniture_piece` (and only it): plan one piece, run the assembly into
-``out_dir`` and return a JSON summary with an ``outcome`` line such as ``"chair assembled: 96
-moves, 0 collisions"``. Until then it returns ``None`` and the demo reports the stage as skipped.
+:func:`furniture_piece` plans the side table for SRZ metamodules
+(:func:`roombots.furniture.demo_piece`), lays the metamodules out on the floor, assembles it and
+returns the summary of ``furniture build --json`` with the files written and an ``outcome`` line
+such as ``"side-table assembled: 45 moves, 0 collisions"``.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from roombots.paper.demo.profiles import DemoProfile
 
 
 def furniture_piece(out_dir: Path, profile: DemoProfile) -> dict[str, Any] | None:
-    """HOOK for the furniture planner: assemble one piece into ``out_dir`` within the budgets of
-    ``profile``; ``None`` while no planner is wired in (the demo then skips the stage)."""
-    return None
+    """Assemble one library piece into ``out_dir`` (the same small piece in every profile)."""
+    from roombots.furniture import demo_piece
+
+    return demo_piece(out_dir)
