@@ -90,7 +90,9 @@ def run_outputs(*, modes: IntArray, phi: FloatArray, r: FloatArray, X: FloatArra
     """Eq. 5 on a whole run: ``theta = r sin(phi) + X`` (oscillation), ``phi`` (rotation), ``X``
     (locked), rad; ``phi``, ``r`` (batch, steps, n_osc), ``modes``, ``X`` (batch, n_osc).
 
-    The sine is taken only where an oscillator oscillates.
+    The sine is taken only where an oscillator oscillates. The one definition of eq. 5 is
+    :func:`roombots.cpg.equations.servo_output`; this whole-run form is tested equal to it, bit for
+    bit (tests/cpg/test_eq5_once.py).
     """
     theta = np.empty_like(phi)
     by_osc = theta.transpose(0, 2, 1)  # (batch, n_osc, steps) views
