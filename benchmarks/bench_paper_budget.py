@@ -10,10 +10,14 @@ iteration). The report shows progress, an ETA per robot and the best speeds besi
 best-of-runs figures (PER 11 cm/s, quad6 33 cm/s; walking at most 21 cm/s). ``--fine`` also
 re-simulates each run's best gait at its own timestep (it must reproduce the stored speed
 exactly) and at a quarter of it, and prints the fine/coarse speed ratio; ``--json`` prints the
-whole report as one JSON document on stdout.
+whole report as one JSON document on stdout. ``--report --json`` also writes the committed
+results, ``benchmarks/results/paper_budget.json`` (``--results PATH``; see paper_budget_report.py):
+per run the best gait as a gait file, per robot mean and best of each mode and baseline with the
+peak speed ratio and robustness of each best gait, and the hybrid claims. ``--report`` never
+creates a database: a missing one is a one-line refusal (exit 2).
 
     python benchmarks/bench_paper_budget.py [--db ~/.cache/roombots/paper_budget.db] [--minutes M]
-                                            [--report] [--fine] [--json]
+                                            [--report] [--fine] [--json] [--results PATH]
                                             [--particles 50 --iterations 100]
 """
 
@@ -29,14 +33,17 @@ import time
 from pathlib import Path
 from typing import Any
 
+from paper_budget_report import match_run, results_document
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+from roombots.errors import RoombotsError
 from roombots.optimize.runs.experiment import Experiment, RunSpec, best_gait_file
 from roombots.optimize.runs.store import DONE, ExperimentStore
 from roombots.paper.figure10 import PAPER_BEST_M_S, PAPER_WALKING_MAX_M_S, run_seed
 from roombots.sim.fidelity import timestep_check
 
 ROBOTS = ("PER", "quad6")
+RESULTS = Path(__file__).resolve().parent / "results" / "paper_budget.json"
 
 
 def default_db() -> Path:
@@ -85,8 +92,10 @@ def type_counts(modes: dict[str, str]) -> dict[str, int]:
 def collect(store: ExperimentStore, specs: list[RunSpec], *, fine: bool) -> list[dict[str, Any]]:
     """One row per planned run: progress, best speed, the paper's figure, the timestep check."""
     rows = []
+    stored = store.runs()
     for s in specs:
-        run_id = store.find_run(s.to_json())
+        matched = match_run(stored, s)
+        run_id = None if matched is None else matched.id
         best = None if run_id is None else store.best(run_id)
         row: dict[str, Any] = {
             "robot": s.robot, "mode": s.mode, "optimizer": s.optimizer, "seed": s.seed, "run_id": run_id,
@@ -250,15 +259,26 @@ def main() -> None:
     parser.add_argument("--iterations", type=int, default=100)
     parser.add_argument("--duration", type=float, default=12.0, help="simulated s per gait")
     parser.add_argument("--seed", type=int, default=0, help="root seed")
+    parser.add_argument("--results", type=Path, default=RESULTS,
+                        help="where --report --json writes the results document (default benchmarks/results/)")
     args = parser.parse_args()
     specs = plan(args.particles, args.iterations, args.duration, args.seed)
-    with ExperimentStore.open(args.db) as store:
+    try:
+        store = ExperimentStore.open(args.db, create=not args.report)
+    except RoombotsError as exc:
+        print(f"--db: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
+    with store:
         if not args.report:
             try:
                 run_all(store, specs, args.minutes)
             except KeyboardInterrupt:
                 print("interrupted; resume with the same command", file=sys.stderr)
         rows = collect(store, specs, fine=args.fine)
+        if args.report and args.json:
+            results = results_document(store, specs, ROBOTS)
+            args.results.parent.mkdir(parents=True, exist_ok=True)
+            args.results.write_text(json.dumps(strict_json(results), indent=1, allow_nan=False) + "\n")
     doc = {"db": str(args.db), "runs": rows, "progress": progress_by_robot(rows),
            "hybrid_claim": hybrid_claim(rows),
            "paper": {"best_of_runs_m_s": {f"{r} {m}": v for (r, m), v in PAPER_BEST_M_S.items()},

@@ -299,3 +299,39 @@ def validate(model: type[ModelT], data: Any, *, source: str, error: type[Roombot
         if key and problem.startswith("must"):
             problem = f"key {problem}"
         raise fail(error, source, entry_path([*at, *location]), problem) from None
+
+
+MAX_TRACE_BYTES = 2**30
+"""Largest trace file read (bytes): a trace grows with the run, far beyond the other formats."""
+
+
+def check_trace(path: Path, *, error: type[ErrorT], source: str | None = None) -> int:
+    """Check a JSON-lines trace (``reconfig run --trace``) before it is drawn; returns its events.
+
+    Readable UTF-8 text, at least one event, every non-blank line a JSON object with a number
+    ``t`` and a string ``event``, and the first event ``run_start``; else one line names the
+    line and the problem.
+    """
+    where = source or str(path)
+    text = read_text(path, error=error, source=where, max_bytes=MAX_TRACE_BYTES)
+    events = 0
+    for number, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            event = json.loads(line)
+        except ValueError:
+            raise fail(error, where, f"line {number}", "not a JSON object (not a trace of `reconfig run`)") from None
+        if not isinstance(event, dict):
+            raise fail(error, where, f"line {number}", f"expected a JSON object, got {describe(event)}")
+        t, name = event.get("t"), event.get("event")
+        if not isinstance(t, int | float) or isinstance(t, bool) or not math.isfinite(t):
+            raise fail(error, where, f"line {number}.t", f"expected the event time (s), got {describe(t)}")
+        if not isinstance(name, str):
+            raise fail(error, where, f"line {number}.event", f"expected an event name, got {describe(name)}")
+        if events == 0 and name != "run_start":
+            raise fail(error, where, f"line {number}.event", f"a trace starts with run_start, got {describe(name)}")
+        events += 1
+    if events == 0:
+        raise fail(error, where, "file", "empty: no trace events")
+    return events

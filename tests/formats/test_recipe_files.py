@@ -83,7 +83,8 @@ def test_base_document_reaches_the_run(workdir: Path) -> None:
     path = workdir / "base.yaml"
     path.write_text(dump_yaml(BASE))
     outcome = _run(path)
-    assert outcome.code == 0 and outcome.stderr == ""
+    assert outcome.code == 0  # stderr: at most progress lines (when loading the clouds takes seconds)
+    assert all(line.startswith("reconfig run ") for line in outcome.stderr.splitlines()), outcome.stderr
 
 
 @pytest.mark.parametrize(("case", "edit", "entry"), BAD, ids=[b[0] for b in BAD])

@@ -98,3 +98,32 @@ def test_free_legs_equal_the_knowledge_mask(tables: Tables) -> None:
         ours = test.waypoints(frame).free
         theirs = knowledge.waypoints(kind, tables.clouds, as_transform(frame)).free
         assert np.array_equal(ours, theirs), frame
+
+
+def test_counting_ways_in_keeps_the_first_witness(tables: Tables) -> None:
+    """``reach(count=k)`` (the planner's "strong arrivals") returns the witness ``count=1`` finds,
+    with ``min(k, n)`` arrivals of its kind, n the number there are (so the counts are monotone and
+    saturate at one value); a floor witness only counts floor arrivals."""
+    kind = MetamoduleType.SRZ
+    seen = 0
+    for piece, built in _planned(tables, kind, CUBE) + _cases(kind, CUBE, 4, 3):
+        occ = Occupancy(WORLD, CUBE)
+        cells = occ.goal_cells
+        occ.set_state(np.array([c in built for c in cells]), np.array([c in piece.cells for c in cells]))
+        test = FillTest(kind_arrays(tables.clouds, kind), occ)
+        one = test.reach(piece.foot, dict(piece.goals), direct=True, entry=True)
+        counts = []
+        for k in (1, 2, 6, 10_000):
+            w = test.reach(piece.foot, dict(piece.goals), direct=True, entry=True, count=k)
+            assert (w is None) == (one is None)
+            if w is None or one is None:
+                continue
+            assert (w.frame, w.arrival, w.previous, w.before, w.floor) == (
+                one.frame, one.arrival, one.previous, one.before, one.floor)
+            assert 1 <= w.arrivals <= k
+            counts.append(w.arrivals)
+        if counts:
+            seen += 1
+            n = counts[-1]
+            assert counts == [min(k, n) for k in (1, 2, 6, 10_000)], counts
+    assert seen >= 2  # the cases with a direct witness with an entry step (the others have none)

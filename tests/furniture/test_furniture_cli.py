@@ -51,6 +51,10 @@ def test_bad_options_and_files(tmp_path: Path) -> None:
     assert run.returncode == 2 and "cells[0]" in run.stderr and run.stdout == ""
     run = _cli("furniture", "build", "cube", "--type", "SRZ", "--strategy", "fast")
     assert run.returncode == 2 and "--strategy" in run.stderr
+    for command in (["build", "cube"], ["reshape", "chair", "table"]):
+        run = _cli("furniture", *command, "--type", "SRZ", "--coordination", "fast", "--json")
+        assert run.returncode == 2 and run.stdout == ""
+        assert len(run.stderr.strip().splitlines()) == 1 and "--coordination" in run.stderr
 
 
 def test_plan_writes_a_recipe_that_reconfig_accepts(tmp_path: Path) -> None:

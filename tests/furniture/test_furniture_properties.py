@@ -78,7 +78,8 @@ def test_large_random_goals_assemble_or_refuse(seed: int, metamodules: int, tabl
     p = _outcome(goal, MetamoduleType.SRZ, tables)
     if p is not None:
         result = build(goal, MetamoduleType.SRZ, tables, BuildOptions(seed=0), SMALL_BUDGET)
-        if result.success:
-            assert sorted(result.final_cells) == sorted(goal.cells)
-        else:
+        assert set(result.final_cells) <= set(goal.cells)  # a settled metamodule fills a seed of the goal
+        assert result.result.collisions == 0  # reserve (the default): no two clouds ever meet
+        assert result.success == (len(result.final_cells) == len(goal.cells))
+        if not result.success:
             assert result.result.seeds_filled < len(p.seeds)

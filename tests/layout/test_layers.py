@@ -26,8 +26,8 @@ import pytest
 from ._source import Import, all_imports, is_package, parse_imports
 
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("lattice",), ("robot",), ("physics", "cpg"), ("sim",), ("optimize", "reconfig"), ("furniture",), ("viz",),
-    ("paper",), ("studio",), ("cli",),
+    ("lattice",), ("robot",), ("physics", "cpg"), ("sim",), ("optimize", "reconfig"),
+    ("furniture", "assembly"), ("viz",), ("paper",), ("studio",), ("cli",),
 )
 """Top-level packages, bottom to top; the packages of one layer are independent."""
 

@@ -27,12 +27,15 @@ FROZEN_TYPES = ScheduleOptions(explore_start=0.0, explore_end=0.0, local_peak=0.
 
 
 def test_initial_types_are_uniform_and_candidates_valid() -> None:
+    # the particles after the seeded ones (optimize/hybrid/niche.py, 40 % by default) draw
+    # their types uniformly
     space = chain_space(3)
-    opt = make_optimizer("hybrid-pso", space, seed=5, particles=3000, iterations=2)
+    opt = make_optimizer("hybrid-pso", space, seed=5, particles=5000, iterations=2)
     batch = opt.ask()
-    assert len(batch) == 3000
+    assert len(batch) == 5000
+    seeded = round(HybridOptions().outer.seed_fraction * 5000)
     for j in range(3):
-        counts = Counter(c.modes[j] for c in batch)
+        counts = Counter(c.modes[j] for c in batch[seeded:])
         assert stats.chisquare([counts[t] for t in ("oscillation", "rotation", "locked")]
                                ).pvalue > 1e-3
     for c in batch[:200]:

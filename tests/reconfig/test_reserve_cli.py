@@ -19,7 +19,7 @@ def _cli(*args: str) -> subprocess.CompletedProcess[str]:
 @pytest.mark.parametrize("extra,message", [
     (["--coordination", "token"], "--coordination: unknown coordination 'token'"),
     (["--message-loss", "1.5"], "--message-loss: expected 0 <= P < 1"),
-    (["--message-delay", "-1"], "--message-delay: expected >= 0 s"),
+    (["--message-delay", "-1"], "--message-delay: expected a finite number in [0, 3600] s, got -1"),
     (["--drift", "0.2"], "--drift: the reserve protocol assumes clocks within +-0.1"),
     (["--fail-metamodule", "1"], "--fail-metamodule and --fail-at go together"),
 ])

@@ -8,6 +8,7 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     add_completion=False,
+    rich_markup_mode=None,  # plain click help: typer's rich help loads rich.markdown (0.1 s of start-up CPU)
 )
 robot_app = typer.Typer(help="Robot descriptions: show, export MJCF, render.", no_args_is_help=True)
 metamodule_app = typer.Typer(help="Metamodule lattice configurations.", no_args_is_help=True)

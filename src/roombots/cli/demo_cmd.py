@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from roombots.cli.apps import app
-from roombots.cli.common import emit, err_console
+from roombots.cli.common import check_output_folder, emit, err_console, progress
 from roombots.errors import RoombotsError
 
 
@@ -23,9 +23,20 @@ def demo(out: Path = typer.Option(Path("roombots-demo"), "-o", "--out", help="Ou
     """Robots built and rendered, a random search and a short hybrid PSO for a PER gait with its
     video, 4 SRZ metamodules assembling the cube (about 45 s of CPU time)."""
     from roombots.paper.demo.profiles import DEFAULT, FULL, QUICK
-    from roombots.paper.demo.run import run_demo
+    from roombots.paper.demo.run import STAGES, run_demo
 
     if quick and full:
         raise RoombotsError("demo: --quick and --full exclude each other")
-    report = run_demo(out, QUICK if quick else FULL if full else DEFAULT, log=_log)
+    check_output_folder(out, flag="--out")
+    with progress("demo", total=len(STAGES), unit="stages") as bar:
+
+        def log(text: str) -> None:
+            """Stage lines ("key: what"), their outcome lines ("  -> ..."): the count advances on each outcome."""
+            _log(text)
+            if text.startswith("  -> "):
+                bar.update(advance=1)
+            elif not text.startswith(" "):
+                bar.update(info=text.split(":", 1)[0])
+
+        report = run_demo(out, QUICK if quick else FULL if full else DEFAULT, log=log)
     emit(report, f"demo written to {out}/ (report.json; {report['cpu_s']['total']:.0f} s CPU)", as_json=json_out)

@@ -13,7 +13,7 @@ from typing import Annotated, Any
 import typer
 
 from roombots.cli.apps import bench_app, furniture_app
-from roombots.cli.common import emit, emit_json, err_console
+from roombots.cli.common import check_count, check_output, check_seed, emit, emit_json, err_console
 from roombots.errors import RoombotsError
 
 Kind = Annotated[str, typer.Option("--type", help="Metamodule type: PAR, SRS, PER, SRZ.")]
@@ -57,6 +57,10 @@ def _plan_options(budget: int | None, metamodules: int | None = None) -> Any:
         raise RoombotsError(f"--budget: expected a positive number, got {budget}")
     if metamodules is not None and metamodules < 1:
         raise RoombotsError(f"--metamodules: expected a positive number, got {metamodules}")
+    if budget is not None:
+        check_count(budget, flag="--budget", maximum=10_000_000)
+    if metamodules is not None:
+        check_count(metamodules, flag="--metamodules", maximum=10_000)
     search = SearchOptions() if budget is None else SearchOptions(max_states=budget, max_checks=5 * budget)
     return PlanOptions(search=search, metamodules=metamodules)
 
@@ -87,6 +91,8 @@ def plan_cmd(goal: GoalArg, kind: Kind,
     from roombots.furniture.plan import plan, precheck
 
     t, opts = _kind(kind), _plan_options(budget)
+    if out is not None:
+        check_output(out, flag="--out", suffixes=(".yaml", ".yml"))
     g = load_goal(goal)
     precheck(g, t, opts)
     planned = plan(g, t, _tables(cache_dir), opts)
@@ -106,9 +112,9 @@ def build_cmd(goal: GoalArg, kind: Kind,
               seed: Annotated[int, typer.Option(help="Random seed of the run (clocks, jitter).")] = 0,
               strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
               metamodules: Annotated[int | None, typer.Option(help="Start metamodules (spares allowed).")] = None,
-              coordination: Annotated[str, typer.Option(help="none (the paper's controllers) or reserve (a "
-                                                          "move waits for the grants of every metamodule "
-                                                          "in range).")] = "none",
+              coordination: Annotated[str, typer.Option(help="reserve (default: a move waits for the grants "
+                                                          "of every metamodule in range) or none (the "
+                                                          "paper's free-running controllers).")] = "reserve",
               trace: Annotated[Path | None, typer.Option(help="Write the JSON-lines trace here.")] = None,
               budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Plan a goal, lay the metamodules out on the floor and assemble it."""
@@ -117,6 +123,9 @@ def build_cmd(goal: GoalArg, kind: Kind,
     from roombots.furniture.plan import precheck
 
     t, strat, mode = _kind(kind), _strategy(strategy), _coordination(coordination)
+    check_seed(seed)
+    if trace is not None:
+        check_output(trace, flag="--trace", suffixes=(".jsonl",))
     opts = _plan_options(budget, metamodules)
     g = load_goal(goal)
     precheck(g, t, opts)
@@ -133,7 +142,7 @@ def reshape_cmd(source: Annotated[str, typer.Argument(metavar="FROM", help="The 
                 kind: Kind, seed: Annotated[int, typer.Option(help="Random seed of the runs.")] = 0,
                 strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
                 scratch: Annotated[bool, typer.Option(help="Also build TO from scratch, to compare.")] = True,
-                coordination: Annotated[str, typer.Option(help="none or reserve (as for build).")] = "none",
+                coordination: Annotated[str, typer.Option(help="reserve or none (as for build).")] = "reserve",
                 budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Turn a standing FROM into TO: which metamodules stay, which leave, which come."""
     from roombots.furniture.library import load_goal
@@ -141,6 +150,7 @@ def reshape_cmd(source: Annotated[str, typer.Argument(metavar="FROM", help="The 
     from roombots.furniture.reshape import ReshapeOptions, reshape
 
     t, strat, opts, mode = _kind(kind), _strategy(strategy), _plan_options(budget), _coordination(coordination)
+    check_seed(seed)
     a, b = load_goal(source), load_goal(target)
     precheck(a, t, opts)
     precheck(b, t, opts)
@@ -160,8 +170,7 @@ def render_cmd(goal: GoalArg, kind: Kind,
     from roombots.furniture.plan import plan, precheck
 
     t, opts = _kind(kind), _plan_options(budget)
-    if out.suffix.lower() != ".png":
-        raise RoombotsError(f"--out {out}: expected a .png file")
+    check_output(out, flag="--out", suffixes=(".png",))
     g = load_goal(goal)
     precheck(g, t, opts)
     path = render_plan(plan(g, t, _tables(cache_dir), opts), out)
@@ -181,4 +190,5 @@ def bench_cmd(sizes: Annotated[str, typer.Option(help="Goal sizes in metamodules
         return
     for row in rows:
         typer.echo(f"{row['metamodules']:>3} metamodules ({row['cells']} cells): planned in {row['planning_s']:.2f} s "
-                   f"({row['search_s']:.2f} s search, {row['states']} structures, {row['checks']} tests)")
+                   f"({row['planning_cpu_s']:.2f} s CPU, {row['search_s']:.2f} s search, {row['states']} structures, "
+                   f"{row['checks']} tests)")

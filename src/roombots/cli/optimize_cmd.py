@@ -5,12 +5,22 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from roombots.cli.apps import gait_app, reproduce_app
-from roombots.cli.common import emit, err_console
+from roombots.cli.common import (
+    IMAGE_SUFFIXES,
+    check_count,
+    check_duration,
+    check_output,
+    check_seed,
+    check_threads,
+    emit,
+    flag_short_window,
+    progress,
+)
 from roombots.errors import RoombotsError
 
 if TYPE_CHECKING:
@@ -31,18 +41,48 @@ def fig9_command(
     with the default schedule of the hybrid optimizer (docs/optimize.md)."""
     from roombots.paper.figure9 import reproduce_figure9
 
+    check_count(iterations, flag="--iterations", maximum=100_000)
+    check_output(out, flag="-o", suffixes=IMAGE_SUFFIXES)
     doc = reproduce_figure9(out, iterations=iterations)
     emit(doc, f"wrote {out}", as_json=as_json)
 
 
+def _snapshots(figure: str, out: Path, gait: Path | None, frames: int, as_json: bool) -> None:
+    from roombots.paper.snapshots import SnapshotOptions, reproduce_snapshots
+
+    check_count(frames, flag="--frames", maximum=24)
+    check_output(out, flag="-o", suffixes=IMAGE_SUFFIXES)
+    if gait is not None and not gait.is_file():
+        raise RoombotsError(f"--gait: {gait}: no such gait file")
+    doc = reproduce_snapshots(figure, out, gait=gait, options=SnapshotOptions(frames=frames))
+    emit(doc, f"wrote {out} ({100 * doc['speed_m_s']:.1f} cm/s)", as_json=as_json)
+
+
+@reproduce_app.command("fig11")
+def fig11_command(
+    out: Annotated[Path, typer.Option("-o", "--out", help="Output image (PNG).")] = Path("fig11.png"),
+    gait: Annotated[Path | None, typer.Option("--gait", help="Gait file (default: the packaged best PER "
+                                                             "gait).")] = None,
+    frames: Annotated[int, typer.Option("--frames", help="Snapshots in the strip.")] = 6,
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON document on stdout.")] = False,
+) -> None:
+    """Snapshot strip of the best PER gait (paper Fig. 11), floor cells as ground markers."""
+    _snapshots("fig11", out, gait, frames, as_json)
+
+
+@reproduce_app.command("fig12")
+def fig12_command(
+    out: Annotated[Path, typer.Option("-o", "--out", help="Output image (PNG).")] = Path("fig12.png"),
+    gait: Annotated[Path | None, typer.Option("--gait", help="Gait file (default: the packaged quad6 "
+                                                             "gait).")] = None,
+    frames: Annotated[int, typer.Option("--frames", help="Snapshots in the strip.")] = 6,
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON document on stdout.")] = False,
+) -> None:
+    """Snapshot strip of the quad6 gait (paper Fig. 12), floor cells as ground markers."""
+    _snapshots("fig12", out, gait, frames, as_json)
+
+
 # -- gait optimize / best / export, reproduce fig10 (experiment store) ---------------------
-
-
-def _progress_columns() -> tuple[Any, ...]:
-    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-    return (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[info]}"),
-            TimeElapsedColumn(), TimeRemainingColumn())
 
 
 def _info(report: IterationReport) -> str:
@@ -82,11 +122,11 @@ def optimize_command(
 ) -> None:
     """Optimise a gait (paper Section V) and store every evaluation in --db; --resume continues
     a run after a crash with exactly the evaluations of an uninterrupted run."""
-    from rich.progress import Progress
-
     from roombots.optimize.runs.experiment import Experiment, RunSpec, run_summary
     from roombots.optimize.runs.store import ExperimentStore
 
+    _check_budget(seed=seed, particles=particles, iterations=iterations, duration=duration, threads=threads)
+    check_output(db, flag="--db")
     spec = RunSpec(robot=robot, mode=mode, seed=seed, optimizer=optimizer, particles=particles,
                    iterations=iterations, fixed=_fixed(fix or []), duration_s=duration)
     if run_id is not None and not resume:
@@ -98,16 +138,16 @@ def optimize_command(
                                               threads=threads or None)
         else:
             experiment = Experiment.create(store, spec, scheduler=scheduler or None, threads=threads or None)
-        with experiment, Progress(*_progress_columns(), console=err_console, transient=as_json) as progress:
-            task = progress.add_task(f"{experiment.description.name} {mode} run {experiment.run_id}",
-                                     total=spec.iterations, completed=experiment.optimizer.iteration,
-                                     info=_info(experiment.report()))
+        with experiment, progress(f"{experiment.description.name} {mode} run {experiment.run_id}",
+                                  total=spec.iterations, unit="iterations") as bar:
+            bar.update(experiment.optimizer.iteration, info=_info(experiment.report()))
 
             def update(report: IterationReport) -> None:
-                progress.update(task, completed=report.iteration, info=_info(report))
+                bar.update(report.iteration, info=_info(report))
 
             experiment.run(on_iteration=update)
             summary = run_summary(store, experiment)
+    flag_short_window(summary, spec.evaluation)
     emit(summary, f"run {summary['run_id']}: {summary['evaluations']} evaluations, best "
                   f"{100 * (summary['best_speed_m_s'] or 0.0):.2f} cm/s ({db})", as_json=as_json)
 
@@ -123,6 +163,7 @@ def best_command(
     from roombots.optimize.runs.experiment import best_gait_file
     from roombots.optimize.runs.store import ExperimentStore
 
+    check_output(out, flag="-o", suffixes=(".json",))
     with ExperimentStore.open(db, create=False) as store:
         target = run_id if run_id is not None else store.latest_run()
         if target is None:
@@ -149,6 +190,7 @@ def export_command(
     from roombots.optimize.runs.export import export_evaluations
     from roombots.optimize.runs.store import ExperimentStore
 
+    check_output(out, flag="-o", suffixes=(".csv", ".parquet"))
     with ExperimentStore.open(db, create=False) as store:
         rows = export_evaluations(store, out, run_ids=run_id or None)
     emit({"out": str(out), "rows": rows}, f"wrote {rows} evaluations to {out}", as_json=as_json)
@@ -172,23 +214,36 @@ def fig10_command(
     as_json: Annotated[bool, typer.Option("--json", help="One JSON document on stdout.")] = False,
 ) -> None:
     """Best speed per robot and optimisation mode over repeated runs (paper Fig. 10)."""
-    from rich.progress import Progress
-
+    from roombots.optimize.runs.experiment import evaluation_settings
     from roombots.paper.figure10 import Fig10Options, reproduce_figure10
 
+    _check_budget(seed=seed, particles=particles, iterations=iterations, duration=duration, threads=threads)
+    check_count(runs, flag="--runs", maximum=10_000)
+    check_output(db, flag="--db")
+    check_output(out, flag="-o", suffixes=IMAGE_SUFFIXES)
+    for beside in (out.with_suffix(".csv"), out.with_suffix(".json")):
+        check_output(beside, flag="-o")
     options = Fig10Options(robots=_names(robots), modes=_names(modes), runs=runs, particles=particles,
                            iterations=iterations, duration_s=duration, seed=seed)
-    with Progress(*_progress_columns(), console=err_console, transient=as_json) as progress:
-        task = progress.add_task("fig10", total=options.total_iterations, info="")
+    with progress("fig10", total=options.total_iterations, unit="iterations") as bar:
 
         def update(label: str, done: int, report: IterationReport | None) -> None:
-            progress.update(task, completed=done, description=f"fig10 {label}",
-                            info=_info(report) if report is not None else "")
+            bar.update(done, info=f"{label} {_info(report)}" if report is not None else label)
 
         doc = reproduce_figure10(db, out, options, on_progress=update, scheduler=scheduler or None,
                                  threads=threads or None)
+    flag_short_window(doc, evaluation_settings(duration))
     emit(doc, f"wrote {doc['out']}, {doc['csv']}, {doc['json']} ({doc['new_evaluations']} new evaluations)",
          as_json=as_json)
+
+
+def _check_budget(*, seed: int, particles: int, iterations: int, duration: float, threads: int) -> None:
+    """The numbers of a run, checked before the store is opened (nothing is stored on a refusal)."""
+    check_seed(seed)
+    check_count(particles, flag="--particles", maximum=100_000)
+    check_count(iterations, flag="--iterations", maximum=100_000)
+    check_duration(duration)
+    check_threads(threads)
 
 
 def _names(text: str) -> tuple[str, ...]:

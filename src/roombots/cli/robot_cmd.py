@@ -4,39 +4,63 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import typer
-from rich.table import Table
 
+from roombots.cli import common
 from roombots.cli.apps import app, metamodule_app, robot_app
-from roombots.cli.common import emit_json, out_console
+from roombots.cli.common import IMAGE_SUFFIXES, check_count, check_output, check_range, emit_json
 from roombots.errors import RoombotsError
-from roombots.robot.loader import builtin_names, load_robot
-from roombots.robot.module import JOINT_BY_NAME
+
+MAX_PIXELS = 8192
+"""Largest rendered image side (pixels)."""
+MAX_ANGLE_DEG = 3600.0
+"""Pose overrides lie within +-10 turns (deg)."""
+
+
+BUILTINS = ("module", "PAR", "PER", "SRS", "SRZ", "quad6", "quad6-7dof")
+"""The built-in robots, in listing order (``roombots.robot.loader.BUILTIN_ROBOTS``; a test keeps
+them equal: ``robots`` reads the shipped files without the loader, to start fast)."""
+
+
+def builtin_listing() -> list[dict[str, Any]]:
+    """Name, module count, actuated-joint count and description of each built-in robot, read
+    straight from the shipped YAML files (validated by the loader's tests; all joints are
+    actuated where a file lists none)."""
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    rows = []
+    for name in BUILTINS:
+        text = resources.files("roombots.robot").joinpath(f"builtins/{name}.yaml").read_text(encoding="utf-8")
+        doc = yaml.load(text, Loader=loader)  # noqa: S506 (a safe loader)
+        modules = len(doc["modules"])
+        rows.append({"name": name, "modules": modules, "actuated": len(doc.get("actuated") or ()) or 3 * modules,
+                     "description": str(doc.get("description", ""))})
+    return rows
 
 
 @app.command("robots")
 def robots(json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """List the built-in robots."""
-    rows = []
-    for name in builtin_names():
-        d = load_robot(name)
-        rows.append({"name": name, "modules": len(d.modules), "actuated": len(d.actuated),
-                     "description": d.description})
+    rows = builtin_listing()
     if json_out:
         emit_json({"robots": rows})
         return
-    table = Table(title="built-in robots")
-    for col in ("name", "modules", "actuated", "description"):
-        table.add_column(col)
+    width = max(len(str(r["name"])) for r in rows)
+    typer.echo(f"{'name':<{width}}  modules  actuated  description")  # plain text: no rich to load
     for r in rows:
-        table.add_row(str(r["name"]), str(r["modules"]), str(r["actuated"]), str(r["description"]))
-    out_console.print(table)
+        typer.echo(f"{r['name']:<{width}}  {r['modules']:>7}  {r['actuated']:>8}  {r['description']}")
 
 
 def robot_summary(name_or_file: str) -> dict[str, object]:
     """The facts ``robot show`` prints (SI units)."""
+    from roombots.robot.loader import load_robot
+    from roombots.robot.module import JOINT_BY_NAME
+
     d = load_robot(name_or_file)
     limits = {j: JOINT_BY_NAME[j.split("/")[1]] for j in d.joints}
     return {
@@ -59,12 +83,14 @@ def robot_summary(name_or_file: str) -> dict[str, object]:
 def show(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
          json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """Modules, joints, actuated joints, mass, torque and speed limits."""
+    from rich.table import Table
+
     s = robot_summary(name_or_file)
     if json_out:
         emit_json(s)
         return
-    out_console.print(f"[bold]{s['name']}[/bold]  ({s['source']})")
-    out_console.print(f"modules {s['modules']}, joints {s['joints']}, mass {s['mass_kg']:.1f} kg")
+    common.out_console.print(f"[bold]{s['name']}[/bold]  ({s['source']})")
+    common.out_console.print(f"modules {s['modules']}, joints {s['joints']}, mass {s['mass_kg']:.1f} kg")
     table = Table()
     for col in ("joint", "actuated", "torque limit (Nm)", "speed limit (rad/s)", "initial (rad)"):
         table.add_column(col)
@@ -75,7 +101,7 @@ def show(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
     for j in s["joint_names"]:  # type: ignore[attr-defined]
         table.add_row(j, "yes" if j in s["actuated"] else "", f"{torque[j]:.1f}",  # type: ignore[operator]
                       f"{speed[j]:.3f}", f"{init[j]:.4f}")
-    out_console.print(table)
+    common.out_console.print(table)
 
 
 @robot_app.command("export")
@@ -83,11 +109,13 @@ def export(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
            output: Path = typer.Option(..., "-o", "--output", help="MJCF file to write.")) -> None:
     """Write the MJCF that the gait evaluation simulates (loads in plain mujoco)."""
     from roombots.physics.model import RobotModel
+    from roombots.robot.loader import load_robot
 
+    check_output(output, flag="-o", suffixes=(".xml",))
     rm = RobotModel.build(load_robot(name_or_file))
     output.parent.mkdir(parents=True, exist_ok=True)
     output.write_text(rm.xml)
-    out_console.print(f"wrote {output} (sha256 {rm.sha256[:12]})", highlight=False)
+    common.out_console.print(f"wrote {output} (sha256 {rm.sha256[:12]})", highlight=False)
 
 
 @robot_app.command("render")
@@ -103,9 +131,13 @@ def render(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
 
     from roombots.physics.model import RobotModel
     from roombots.physics.render import CameraView, render_png
+    from roombots.robot.loader import load_robot
 
-    if width <= 0 or height <= 0:
-        raise RoombotsError(f"--width/--height must be positive, got {width}x{height}")
+    check_output(output, flag="-o", suffixes=IMAGE_SUFFIXES)
+    check_count(width, flag="--width", maximum=MAX_PIXELS)
+    check_count(height, flag="--height", maximum=MAX_PIXELS)
+    check_range(azimuth, flag="--azimuth", low=-360.0, high=360.0, unit="deg")
+    check_range(elevation, flag="--elevation", low=-90.0, high=90.0, unit="deg")
     desc = load_robot(name_or_file)
     overrides = dict(desc.initial_angles)
     for item in angle:
@@ -113,22 +145,26 @@ def render(name_or_file: str = typer.Argument(..., metavar="NAME_OR_FILE"),
         if joint not in desc.joints:
             raise RoombotsError(f"--angle {item}: unknown joint {joint!r} (joints: {', '.join(desc.joints)})")
         try:
-            overrides[joint] = math.radians(float(deg))
+            value = float(deg)
         except ValueError:
             raise RoombotsError(f"--angle {item}: angle must be a number of degrees") from None
+        check_range(value, flag=f"--angle {joint}", low=-MAX_ANGLE_DEG, high=MAX_ANGLE_DEG, unit="deg")
+        overrides[joint] = math.radians(value)
     desc = dataclasses.replace(desc, initial_angles=overrides)
     rm = RobotModel.build(desc)
     data = mujoco.MjData(rm.model)
     mujoco.mj_forward(rm.model, data)
     render_png(rm.model, data, output, CameraView(azimuth_deg=azimuth, elevation_deg=elevation,
                                                   width=width, height=height))
-    out_console.print(f"wrote {output}", highlight=False)
+    common.out_console.print(f"wrote {output}", highlight=False)
 
 
 @metamodule_app.command("shapes")
 def shapes(type_name: str = typer.Argument(..., metavar="TYPE", help="PAR, SRS, PER or SRZ."),
            json_out: bool = typer.Option(False, "--json", help="One JSON document on stdout.")) -> None:
     """Number of lattice configurations of each shape (I, L, S, U, 3D-S)."""
+    from rich.table import Table
+
     from roombots.robot.metamodule import MetamoduleType
     from roombots.robot.shapes import shape_counts
 
@@ -146,4 +182,4 @@ def shapes(type_name: str = typer.Argument(..., metavar="TYPE", help="PAR, SRS, 
     table.add_column("configurations", justify="right")
     for k, v in counts.items():
         table.add_row(k, str(v))
-    out_console.print(table)
+    common.out_console.print(table)

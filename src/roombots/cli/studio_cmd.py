@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from roombots.cli.apps import app
+from roombots.cli.common import check_threads
 from roombots.errors import RoombotsError
 
 
@@ -25,8 +26,7 @@ def studio_cmd(
 
     if not 0 <= port <= 65535:
         raise RoombotsError(f"--port: expected 0..65535, got {port}")
-    if workers < 1:
-        raise RoombotsError(f"--workers: expected a positive number, got {workers}")
+    check_threads(workers, flag="--workers", auto=False)
     if jobs_dir is not None and jobs_dir.exists() and not jobs_dir.is_dir():
         raise RoombotsError(f"--jobs-dir {jobs_dir}: not a folder")
 

@@ -36,10 +36,9 @@ class BuildOptions:
     """Start metamodules (default: as many as the plan needs)."""
     trace: Path | None = None
     """Write the JSON-lines trace here."""
-    coordination: Coordination = Coordination.NONE
-    """The paper's free-running controllers (default: the controllers the hand-written recipes
-    were measured with, docs/reconfig.md), or the reserve protocol (a move starts once every
-    metamodule in range granted its cloud)."""
+    coordination: Coordination = Coordination.RESERVE
+    """The reserve protocol (default, as for ``reconfig run``: a move starts once every
+    metamodule in range granted its cloud), or ``none``, the paper's free-running controllers."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -52,6 +51,7 @@ class BuildResult:
     metamodules: int
     strategy: Strategy
     seed: int
+    coordination: Coordination = Coordination.RESERVE
 
     @property
     def success(self) -> bool:
@@ -68,7 +68,8 @@ class BuildResult:
         r = self.result
         return {
             "goal": self.plan.goal.name, "type": self.plan.kind.name, "strategy": self.strategy.value,
-            "seed": self.seed, "success": self.success, "outcome": self.outcome,
+            "coordination": self.coordination.value, "seed": self.seed, "success": self.success,
+            "outcome": self.outcome,
             "metamodules": self.metamodules, "moves": r.moves, "collisions": r.collisions,
             "simulated_s": round(r.sim_time_s, 3), "seeds_filled": r.seeds_filled,
             "seeds_total": r.seeds_total, "moves_per_metamodule": list(r.moves_per_metamodule),
@@ -89,11 +90,18 @@ def build(goal: Goal, kind: MetamoduleType, tables: Tables, options: BuildOption
     popts = plan_options or PlanOptions()
     if opts.metamodules is not None:
         popts = PlanOptions(search=popts.search, verify=popts.verify, metamodules=opts.metamodules)
-    planned = plan(goal, kind, tables, popts)
+    return assemble(plan(goal, kind, tables, popts), tables, opts)
+
+
+def assemble(planned: Plan, tables: Tables, options: BuildOptions | None = None) -> BuildResult:
+    """Assemble a planned goal from metamodules lying on the floor (the run of ``build``; a
+    plan is deterministic for its goal and type, so one plan serves every seed of a sweep)."""
+    opts = options or BuildOptions()
+    kind = planned.kind
     count = opts.metamodules or len(planned.seeds)
     writer = TraceWriter(opts.trace) if opts.trace else None
     sim = Simulation(RunConfig(recipe=planned.recipe, kind=kind, strategy=opts.strategy, seed=opts.seed,
                                metamodules=count, coordination=opts.coordination), tables, writer)
     result = sim.run()
     return BuildResult(plan=planned, result=result, final_cells=settled_cells(sim), metamodules=count,
-                       strategy=opts.strategy, seed=opts.seed)
+                       strategy=opts.strategy, seed=opts.seed, coordination=opts.coordination)

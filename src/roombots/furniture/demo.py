@@ -3,8 +3,9 @@
 ``demo_piece(out_dir)`` plans the side table (3 SRZ metamodules; the smallest piece), writes the
 recipe, a picture of the planned piece and the run's trace into ``out_dir``, assembles it from
 metamodules lying on the floor and returns a JSON summary whose ``outcome`` is one line such as
-``"side-table assembled: 45 moves, 0 collisions"``. About 15 s of CPU time on this machine (the
-SRZ leg graph, the plan and the run).
+``"side-table assembled: 59 moves, 0 collisions"``. About 30 s of CPU time on this machine (the
+SRZ leg graph, the plan and the run with ``reserve`` coordination: 29 s user time measured for
+``roombots furniture build side-table --type SRZ --seed 0``).
 """
 
 from __future__ import annotations

@@ -27,7 +27,7 @@ only block more legs). ``tests/furniture/test_fastcheck.py`` compares it with
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -51,6 +51,8 @@ class Witness:
     """Configuration at ``previous`` the arrival step starts from."""
     floor: bool
     """True when the previous state's foot is latched to a floor port."""
+    arrivals: int = 1
+    """Arrival configurations found of the witness's kind (floor or not), up to the count asked."""
 
 
 class FillTest:
@@ -139,7 +141,7 @@ class FillTest:
         return bool(ok.any())
 
     def reach(self, foot: tuple[int, int, int], goals: dict[int, tuple[int, ...]],
-              direct: bool = False, entry: bool = False, floor: bool = False) -> Witness | None:
+              direct: bool = False, entry: bool = False, floor: bool = False, count: int = 1) -> Witness | None:
         """A witness that the seed with foot cell ``foot`` and goal configurations ``goals``
         (foot rotation index -> configurations filling the seed) is reachable, or None.
 
@@ -151,7 +153,8 @@ class FillTest:
         before the arrival must itself have a free step into it (a walking metamodule can get
         there: the approach layers of the controllers then have a second layer; a preference,
         so only the first ``ENTRY_TRIES`` states before each arrival are tried). ``floor``: only
-        arrivals from the floor."""
+        arrivals from the floor. ``count``: go on until that many arrival configurations of the
+        first witness's kind are found (``Witness.arrivals``: how many ways in there are)."""
         a = self.arrays.reach
         tv = np.asarray(foot)
         rounds: list[list[tuple[int, int, bool]]] = [[], []]
@@ -166,7 +169,11 @@ class FillTest:
             on_floor = (a.rotated_normals[r][:, 2] == -1) & (a.rotated_heads[r][:, 2] + tv[2] == 0)
             rounds[0].extend((r, int(e), True) for e in np.flatnonzero(fold & on_floor))
             rounds[1].extend((r, int(e), False) for e in np.flatnonzero(fold & ~on_floor))
+        first: Witness | None = None
+        found = 0
         for r, e, on in rounds[0] + ([] if floor else rounds[1]):
+            if first is not None and on != first.floor:
+                break
             x, y, z = (int(v) for v in a.rotated_heads[r][e] + tv)
             prev: Frame = (int(MUL[r, a.head_rot[e]]), (x, y, z))
             backs = self.latched(prev)
@@ -178,10 +185,15 @@ class FillTest:
             ok[end] = False
             for i, b in enumerate(np.flatnonzero(ok)):
                 if not entry or self.entered(prev, int(b), direct):
-                    return Witness(frame=(r, foot), arrival=e, previous=prev, before=int(b), floor=on)
+                    found += 1
+                    if first is None:
+                        first = Witness(frame=(r, foot), arrival=e, previous=prev, before=int(b), floor=on)
+                    break
                 if i + 1 >= ENTRY_TRIES:
                     break
-        return None
+            if found >= count:
+                break
+        return None if first is None else replace(first, arrivals=found)
 
 
 ENTRY_TRIES = 4

@@ -89,30 +89,49 @@ class Tier:
     """Arrivals from a state latched to the floor only (no climbing onto the structure)."""
     final: bool
     """The last search: the full ``recipe_check`` semantics and the whole budget."""
+    strong: int = 1
+    """Within a structure, seeds with at least this many ways in from the floor go first."""
 
 
-def tiers(kind: MetamoduleType) -> tuple[Tier, ...]:
+def tiers(kind: MetamoduleType, metamodules: int = 1) -> tuple[Tier, ...]:
     """The searches to run, in order, until one finds an order.
 
     Preferred first, each with a small budget (``PREFERENCE_STATES``): seeds a controller fills
-    with direct paths, arriving from the floor; then direct paths from anywhere. A seed reachable
+    with direct paths, arriving from the floor, those with many ways in from the floor first
+    (``STRONG_ARRIVALS``); the same with arrivals from anywhere allowed after those; then both
+    without the preference for many ways in. A seed reachable
     only through waypoint detours is never filled by a controller that can still walk directly
     (it tries direct moves first), and one reachable only from the top of the structure needs a
     climb. The last search has the full ``recipe_check`` semantics (waypoints allowed, arrivals
     from anywhere) and the whole budget: its failure is the refusal. PAR makes no direct floor
     step (docs/reconfig.md), so its controllers always take the second pass: its preferred search
-    asks for floor arrivals only."""
+    asks for floor arrivals only. The searches for many ways in run for goals of at most
+    ``STRONG_UP_TO`` metamodules (furniture scale): each of their tests goes on past the first
+    witness, and on a long bench of stools they cost more than the rest of the plan (docs/furniture.md)."""
+    if metamodules > STRONG_UP_TO:
+        return tuple(t for t in tiers(kind) if t.strong == 1)
     if kind is MetamoduleType.PAR:
-        return (Tier(direct=False, floor=True, final=False), Tier(direct=False, floor=False, final=True))
-    return (Tier(direct=True, floor=True, final=False), Tier(direct=True, floor=False, final=False),
+        return (Tier(direct=False, floor=True, final=False, strong=STRONG_ARRIVALS),
+                Tier(direct=False, floor=True, final=False), Tier(direct=False, floor=False, final=True))
+    return (Tier(direct=True, floor=True, final=False, strong=STRONG_ARRIVALS),
+            Tier(direct=True, floor=False, final=False, strong=STRONG_ARRIVALS),
+            Tier(direct=True, floor=True, final=False), Tier(direct=True, floor=False, final=False),
             Tier(direct=False, floor=False, final=True))
 
 
 PREFERENCE_STATES = 30
 """Budget of a preferred search: ``PREFERENCE_STATES`` + 3 x metamodules structures (an order
 found without backtracking expands one structure per metamodule) ..."""
-PREFERENCE_CHECKS = 200
-"""... and ``PREFERENCE_CHECKS`` + 40 x metamodules reachability tests."""
+STRONG_ARRIVALS = 6
+"""In the first search, a seed with at least this many arrival configurations from the floor
+(each with an entry step) goes before one with fewer: a controller finds a way in more easily."""
+STRONG_UP_TO = 12
+"""Largest goal, in metamodules, whose plan first looks for seeds with many ways in (the library's
+pieces have 3 to 11)."""
+PREFERENCE_CHECKS = 600
+"""... and ``PREFERENCE_CHECKS`` + ``PREFERENCE_CHECKS_PER`` x metamodules reachability tests."""
+PREFERENCE_CHECKS_PER = 100
+"""Reachability tests of a preferred search per metamodule of the goal."""
 
 
 def resolve_world(goal: Goal, metamodules: int) -> tuple[World, Layout]:
@@ -164,12 +183,12 @@ def plan(goal: Goal, kind: MetamoduleType, tables: Tables, options: PlanOptions 
     arrays = kind_arrays(tables.clouds, kind)
     order, search = None, None
     total = SearchStats()
-    for tier in tiers(kind):
+    for tier in tiers(kind, goal.metamodules):
         budget = opts.search if tier.final else replace(
             opts.search, max_states=min(opts.search.max_states, PREFERENCE_STATES + 3 * goal.metamodules),
-            max_checks=min(opts.search.max_checks, PREFERENCE_CHECKS + 40 * goal.metamodules))
+            max_checks=min(opts.search.max_checks, PREFERENCE_CHECKS + PREFERENCE_CHECKS_PER * goal.metamodules))
         search = OrderSearch(arrays, world, goal.cells, pieces, budget, fixed, direct=tier.direct,
-                             floor=tier.floor, entry=not tier.final)
+                             floor=tier.floor, entry=not tier.final, strong=tier.strong)
         t0 = time.perf_counter()
         try:
             order = search.solve()

@@ -49,8 +49,8 @@ class ReshapeOptions:
     seed: int = 0
     """Seed of the distributed phase (and of the build from scratch)."""
     strategy: Strategy = Strategy.SLOPE
-    coordination: Coordination = Coordination.NONE
-    """As ``BuildOptions.coordination``."""
+    coordination: Coordination = Coordination.RESERVE
+    """As ``BuildOptions.coordination`` (default ``reserve``, issue 13)."""
     scratch: bool = True
     """Also build TO from scratch with the same seed and strategy, to compare."""
     plan: PlanOptions = field(default_factory=PlanOptions)
@@ -173,6 +173,13 @@ def come_phase(kind: MetamoduleType, tables: Tables, plan: ReshapePlan, parked: 
     for i in range(len(stays)):
         c = sim.bodies[i].controller
         c.settled, c.claimed = True, i
+    for body in sim.bodies:  # the run's spatial indexes: feet where they now stand, the stays not live
+        ident, cell = body.controller.ident, body.controller.state.site.cell
+        sim.feet.put(ident, cell)
+        if body.controller.settled:
+            sim.live.remove(ident)  # a settled metamodule takes no part in the reserve protocol
+        else:
+            sim.live.put(ident, cell)
     sim.start()
     for i in range(len(stays)):
         c = sim.bodies[i].controller
@@ -180,6 +187,7 @@ def come_phase(kind: MetamoduleType, tables: Tables, plan: ReshapePlan, parked: 
         message = SeedMessage(sender=i, time_s=0.0, seed=i, status="filled", final=c.status(0.0))
         for other in sim.bodies:
             other.controller.receive(message, 0.0)
+    sim._refresh_active(sim.bodies)  # the filled seeds changed targets and settled the stays
     while sim.step():
         pass
     return sim.finish(), settled_cells(sim)

@@ -19,8 +19,9 @@ is memoised on (P, the structure's cells there) and shared between structures. C
 tried by height (top cell, z) plus nearness to the start side (mean cell coordinate along
 ``start_side``), largest first, then highest, then by index: the last metamodules go in on top
 and on the side the others come from, so the first ones are built low and far, and walkers do
-not have to go round what stands. Deterministic. Within a structure, placements with an arrival
-from the floor are tried before those reached from the structure only.
+not have to go round what stands. Deterministic. Within a structure, placements with at least
+``strong`` arrivals from the floor come first, then those with fewer, then those reached from the
+structure only.
 
 Budget (``SearchOptions``): at most ``max_states`` structures expanded and ``max_checks``
 reachability tests; past either the search stops and the refusal says so.
@@ -81,7 +82,7 @@ class OrderSearch:
     def __init__(self, arrays: KindArrays, world: World, goal: Sequence[Cell],
                  pieces: Sequence[Placement], options: SearchOptions,
                  initial: Sequence[Placement] = (), direct: bool = False, floor: bool = False,
-                 entry: bool = False) -> None:
+                 entry: bool = False, strong: int = 1) -> None:
         self.cells = tuple(sorted(goal))
         self.index = {c: i for i, c in enumerate(self.cells)}
         self.full = (1 << len(self.cells)) - 1
@@ -91,6 +92,7 @@ class OrderSearch:
         self.direct = direct
         self.floor = floor
         self.entry = entry
+        self.strong = strong
         self.initial = tuple(initial)
         self.base = sum(p.mask for p in self.initial)
         self.pieces = [p for p in pieces if not p.mask & self.base]
@@ -134,7 +136,7 @@ class OrderSearch:
         rest = structure & ~piece.mask
         self.occupancy.set_state(self._mask_array(rest), self._mask_array(piece.mask))
         self.test.reset()
-        found = self.test.reach(piece.foot, dict(piece.goals), self.direct, self.entry, self.floor)
+        found = self.test.reach(piece.foot, dict(piece.goals), self.direct, self.entry, self.floor, self.strong)
         self._reach[key] = found
         return found
 
@@ -158,8 +160,9 @@ class OrderSearch:
         if not self.has_first(structure):
             self.stats.dead.add(structure)
             return None
+        weak: list[Placement] = []
         later: list[Placement] = []
-        for piece in self.order:  # first round: arrivals from the floor only
+        for piece in self.order:  # first round: at least ``strong`` ways in from the floor
             if piece.mask & structure != piece.mask:
                 continue
             rest = structure & ~piece.mask
@@ -172,10 +175,13 @@ class OrderSearch:
                 if not self.floor:
                     later.append(piece)
                 continue
+            if witness.arrivals < self.strong:
+                weak.append(piece)
+                continue
             below = self._below(piece, structure)
             if below is not None:
                 return below
-        for piece in later:  # second round: arrivals from the structure too
+        for piece in weak + later:  # then fewer ways in from the floor, then from the structure
             below = self._below(piece, structure)
             if below is not None:
                 return below

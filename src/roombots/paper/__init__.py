@@ -16,7 +16,7 @@ from roombots._lazy import lazy_face
 if TYPE_CHECKING:
     from roombots.paper.bench_eval import measure_eval
     from roombots.paper.bench_furniture import bench_sizes
-    from roombots.paper.bench_reconfig import bench, bench_recipe, parse_counts
+    from roombots.paper.bench_reconfig import measure, parse_counts, room_for
     from roombots.paper.figure6 import panel_data, reproduce_figure6
     from roombots.paper.figure7 import draw_figure7, figure7_network, reproduce_figure7
     from roombots.paper.figure9 import draw_fig9, figure9_curves, reproduce_figure9
@@ -64,8 +64,6 @@ __all__ = [
     "PAPER_TOTALS",
     "PAPER_WALKING_MAX_M_S",
     "ReconfigRunOptions",
-    "bench",
-    "bench_recipe",
     "bench_sizes",
     "cloud_report",
     "cloud_tables",
@@ -76,6 +74,7 @@ __all__ = [
     "figure7_network",
     "figure9_curves",
     "initial_shift",
+    "measure",
     "measure_eval",
     "panel_data",
     "parse_counts",
@@ -87,6 +86,7 @@ __all__ = [
     "reproduce_figure7",
     "reproduce_figure9",
     "reproduce_table1",
+    "room_for",
     "run_fig10",
     "run_reconfiguration",
     "run_seed",
@@ -100,7 +100,7 @@ __all__ = [
 __getattr__, __dir__ = lazy_face(__name__, {
     "bench_eval": ("measure_eval",),
     "bench_furniture": ("bench_sizes",),
-    "bench_reconfig": ("bench", "bench_recipe", "parse_counts"),
+    "bench_reconfig": ("measure", "parse_counts", "room_for"),
     "figure10": (
         "FIG10_MODES", "FIG10_ROBOTS", "Fig10Options", "PAPER_BEST_M_S", "PAPER_WALKING_MAX_M_S", "draw_fig10",
         "fig10_document", "reproduce_figure10", "run_fig10", "run_seed", "write_summary",

@@ -21,8 +21,10 @@ from roombots.robot.loader import load_robot
 
 
 def measure_eval(robot: str, *, gaits: int = 16, repeats: int = 5, duration_s: float = 4.0,
-                 threads: int = 0, seed: int = 0) -> dict[str, Any]:
-    """Engine and raw MuJoCo evaluations per second, alternating; the median ratio engine/raw."""
+                 threads: int = 0, seed: int = 0,
+                 on_pass: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+    """Engine and raw MuJoCo evaluations per second, alternating; the median ratio engine/raw.
+    ``on_pass(done, total)`` after each batch (2 warm-ups, then 2 per repeat: progress)."""
     import mujoco
     import numpy as np
     from mujoco import rollout
@@ -50,11 +52,20 @@ def measure_eval(robot: str, *, gaits: int = 16, repeats: int = 5, duration_s: f
         run()
         return gaits / (time.perf_counter() - t0), gaits / max(time.process_time() - c0, 1e-9)
 
+    passes = [0]
+
+    def tick() -> None:
+        passes[0] += 1
+        if on_pass is not None:
+            on_pass(passes[0], 2 + 2 * repeats)
+
     def run_engine() -> None:
         engine.evaluate(batch)
+        tick()
 
     def run_raw() -> None:
         pool.rollout(m, datas, init, controls)
+        tick()
 
     try:
         run_engine()  # warm-up: thread pools, caches

@@ -5,7 +5,8 @@ high on two pairs of legs, 4 metamodules; the library bench is k = 2), ``4 k`` m
 that every size is the same kind of furniture and the growth of the planner's work can be seen:
 k = 1, 2, 4, 8, 16 (4 to 64 metamodules, 256 cells, 7 m long). Each row is one plan from
 scratch (refusal checks, placements, search, and the ``recipe_check`` proof), timed on the
-wall clock after the type's look-up tables are built (reported separately, once).
+wall clock and in CPU time of the process (``planning_cpu_s``: what counts on a loaded
+machine), after the type's look-up tables are built (reported separately, once).
 """
 
 from __future__ import annotations
@@ -57,12 +58,13 @@ def bench(tables: Tables, kind: MetamoduleType, sizes: list[int],
     rows = []
     for n in sizes:
         goal = stage(n)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         planned = plan(goal, kind, tables)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         rows.append({"metamodules": n, "cells": len(goal.cells), "planning_s": round(wall, 3),
+                     "planning_cpu_s": round(cpu, 3),
                      "search_s": round(planned.stats.search_s, 3), "states": planned.stats.states,
                      "checks": planned.stats.checks, "memo_hits": planned.stats.memo_hits})
         if progress:
-            progress(f"{n} metamodules planned in {wall:.1f} s")
+            progress(f"{n} metamodules planned in {wall:.1f} s ({cpu:.1f} s CPU)")
     return rows

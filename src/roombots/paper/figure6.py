@@ -7,6 +7,7 @@ pivot of its steps); arrows show the direction of V_f (eq. 1) at each decision.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -43,8 +44,8 @@ def panel_data(kind: MetamoduleType, strategy: Strategy, tables: Tables) -> dict
     return {"feet": feet, "arrows": arrows, "seeds": seeds, "result": result}
 
 
-def reproduce_figure6(out: Path, tables: Tables) -> Path:
-    """Draw both panels into ``out`` (PNG)."""
+def reproduce_figure6(out: Path, tables: Tables, *, on_panel: Callable[[int], None] | None = None) -> Path:
+    """Draw both panels into ``out`` (PNG); ``on_panel(done)`` after each panel's run (progress)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -54,6 +55,8 @@ def reproduce_figure6(out: Path, tables: Tables) -> Path:
     colours = plt.get_cmap("tab10")
     for ax, (kind, strategy) in zip(axes, PANELS, strict=True):
         data = panel_data(kind, strategy, tables)
+        if on_panel is not None:
+            on_panel(PANELS.index((kind, strategy)) + 1)
         for c in data["seeds"]:
             ax.add_patch(plt.Rectangle((c[0] - 0.5, c[1] - 0.5), 1, 1, color="0.85", zorder=0))
         for ident, pts in sorted(data["feet"].items()):

@@ -81,6 +81,8 @@ class ReconfigRunOptions:
     """Lost and late messages, a failing metamodule (``roombots.reconfig.run.faults``)."""
     drift: float = 0.1
     """Clock rates are drawn uniformly in 1 +- this."""
+    self_contact: bool = False
+    """No leg passing more than 2 mm into its own metamodule (``reconfig.grid.self_contact``)."""
 
     def __post_init__(self) -> None:
         initial_shift(self.initial)
@@ -90,10 +92,12 @@ class ReconfigRunOptions:
 
 def run_reconfiguration(options: ReconfigRunOptions, *, cache_dir: Path | None = None,
                         trace: Path | None = None,
-                        log: Callable[[str], None] | None = None) -> tuple[dict[str, Any], str]:
-    """Load and check the recipe, run it (writing the JSON-lines ``trace`` when given); returns the
-    JSON document of ``reconfig run --json`` and its one-line outcome. A grown cloud table is saved
-    to the cache (see :func:`save_table`)."""
+                        log: Callable[[str], None] | None = None,
+                        on_event: Callable[[dict[str, Any]], None] | None = None) -> tuple[dict[str, Any], str]:
+    """Load and check the recipe, run it (writing the JSON-lines ``trace`` when given, and handing
+    every trace record to ``on_event``: progress); returns the JSON document of ``reconfig run
+    --json`` and its one-line outcome. A grown cloud table is saved to the cache (see
+    :func:`save_table`)."""
     from roombots.reconfig.planning.recipe import load_recipe
     from roombots.reconfig.planning.recipe_check import validate
     from roombots.reconfig.run.simulation import RunConfig, run
@@ -102,11 +106,11 @@ def run_reconfiguration(options: ReconfigRunOptions, *, cache_dir: Path | None =
     recipe = load_recipe(options.recipe)
     with cloud_tables(cache_dir, log=log) as tables:
         validate(recipe, options.kind, tables if options.check else None)
-        writer = TraceWriter(trace) if trace else None
+        writer = TraceWriter(trace, listener=on_event) if trace or on_event else None
         result = run(RunConfig(recipe=recipe, kind=options.kind, strategy=options.strategy, seed=options.seed,
                                metamodules=options.metamodules, shift=initial_shift(options.initial),
                                coordination=options.coordination, faults=options.faults,
-                               clock_spread=options.drift),
+                               clock_spread=options.drift, self_contact=options.self_contact),
                      tables, writer)
     doc = {"recipe": recipe.name, "type": options.kind.name, "strategy": options.strategy.value,
            "seed": options.seed, **result.to_json()}

@@ -65,12 +65,13 @@ def experiments() -> list[Experiment]:
 
 def run_experiment(exp: Experiment, tables: Tables, recipe: Recipe | None = None,
                    trace: TraceWriter | None = None, *, coordination: Coordination = Coordination.NONE,
-                   faults: Faults = Faults()) -> dict[str, Any]:
+                   faults: Faults = Faults(), drift: float = 0.1) -> dict[str, Any]:
     """Run one experiment (``coordination``: the paper's controllers or the reserve protocol,
-    with ``faults``); the JSON record of ``reproduce table1``."""
+    with ``faults`` and clock rates in 1 +- ``drift``); the JSON record of ``reproduce table1``."""
     recipe = recipe or load_recipe("cube")
     config = RunConfig(recipe=recipe, kind=exp.kind, strategy=exp.strategy, seed=exp.initial,
-                       shift=INITIAL_SHIFTS[exp.initial], coordination=coordination, faults=faults)
+                       shift=INITIAL_SHIFTS[exp.initial], coordination=coordination, faults=faults,
+                       clock_spread=drift)
     t0 = time.perf_counter()
     result = run(config, tables, trace)
     return {"type": exp.kind.name, "strategy": exp.strategy.value, "initial": exp.initial + 1,
@@ -81,60 +82,68 @@ def run_experiment(exp: Experiment, tables: Tables, recipe: Recipe | None = None
             **({"protocol": result.protocol} if result.protocol is not None else {})}
 
 
-_TABLES: dict[str | None, Tables] = {}
-"""The look-up tables of a worker process, per cache folder, shared by its experiments."""
+@dataclass(frozen=True, kw_only=True)
+class Table1Task:
+    """One experiment as a task of a sweep (picklable: it runs in a worker process or on Dask)."""
+
+    index: int
+    """Position in :func:`experiments` (the paper's order)."""
+    cache_dir: str | None = None
+    """Cloud-cache folder of the process that runs it (None: its default cache)."""
+    coordination: Coordination = Coordination.NONE
+    faults: Faults = Faults()
+    drift: float = 0.1
+    """Clock rates are drawn uniformly in 1 +- this (dimensionless)."""
 
 
-def _worker(args: tuple[int, str | None, Coordination, Faults]) -> dict[str, Any]:
-    from roombots.reconfig.grid.cloud_cache import CloudTable
+def run_task(task: Table1Task) -> dict[str, Any]:
+    """One experiment in whatever process runs it, with that process's tables."""
+    from roombots.paper.sweeps import tables_for
 
-    index, cache_dir, coordination, faults = args
-    tables = _TABLES.get(cache_dir)
-    if tables is None:  # one per process: the planner's memos hang on it (about 270 MB a fresh copy)
-        tables = _TABLES[cache_dir] = Tables(CloudTable(cache_dir=Path(cache_dir) if cache_dir else None))
-    return run_experiment(experiments()[index], tables, coordination=coordination, faults=faults)
+    return run_experiment(experiments()[task.index], tables_for(task.cache_dir),
+                          coordination=task.coordination, faults=task.faults, drift=task.drift)
 
 
 def run_table1(workers: int = 2, cache_dir: str | None = None,
                progress: Callable[[int, int], None] | None = None, *,
-               coordination: Coordination = Coordination.NONE, faults: Faults = Faults()) -> list[dict[str, Any]]:
-    """Run all 36 experiments (in ``workers`` processes, grouped by type); paper order."""
-    exps = experiments()
-    order = list(range(len(exps)))
-    results: dict[int, dict[str, Any]] = {}
-    if workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
+               coordination: Coordination = Coordination.NONE, faults: Faults = Faults(),
+               drift: float = 0.1, scheduler: str | None = None) -> list[dict[str, Any]]:
+    """Run all 36 experiments, in ``workers`` local processes (3 consecutive runs, one type, per
+    hand-out) or on the Dask cluster at ``scheduler``; paper order."""
+    from roombots.paper.sweeps import map_runs
 
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for done, (i, rec) in enumerate(zip(order, pool.map(
-                    _worker, [(i, cache_dir, coordination, faults) for i in order], chunksize=3),
-                    strict=True), 1):
-                results[i] = rec
-                if progress:
-                    progress(done, len(exps))
-    else:
-        for done, i in enumerate(order, 1):
-            results[i] = _worker((i, cache_dir, coordination, faults))
-            if progress:
-                progress(done, len(exps))
-    return [results[i] for i in order]
+    tasks = [Table1Task(index=i, cache_dir=cache_dir, coordination=coordination, faults=faults, drift=drift)
+             for i in range(len(experiments()))]
+    return map_runs(run_task, tasks, workers=workers, scheduler=scheduler, progress=progress, chunksize=3)
 
 
 def reproduce_table1(*, workers: int = 2, cache_dir: Path | None = None,
                      on_clouds: Callable[[int, int], None] | None = None,
                      on_experiments: Callable[[int, int], None] | None = None,
                      coordination: Coordination = Coordination.NONE,
-                     faults: Faults = Faults()) -> list[dict[str, Any]]:
+                     faults: Faults = Faults(), drift: float = 0.1,
+                     scheduler: str | None = None) -> list[dict[str, Any]]:
     """Complete the cloud table of every type (saved to the cache when it grew), then run the 36
-    experiments; ``on_clouds`` and ``on_experiments`` get (done, total) as they progress."""
+    experiments (here, or on the Dask cluster at ``scheduler``: its workers read their own cloud
+    cache, ``cache_dir`` when given, and the packaged table); ``on_clouds`` and
+    ``on_experiments`` get (done, total) as they progress."""
+    from roombots.reconfig.agent.coordination import ReserveOptions
     from roombots.reconfig.grid.cloud_cache import CloudTable, build
+    from roombots.reconfig.run.faults import check_faults
 
+    check_faults(faults, load_recipe("cube").start.metamodules, coordination, ReserveOptions(),
+                 clock_spread=drift, step_jitter_s=RunConfig.step_jitter_s)
+    if scheduler:
+        from roombots.paper.sweeps import check_address
+
+        check_address(scheduler)
     table = CloudTable(cache_dir=cache_dir)
     build(table, list(MetamoduleType), workers=workers, progress=on_clouds)
     if table.dirty:
         table.save()
-    return run_table1(workers=workers, cache_dir=str(table.cache_dir), progress=on_experiments,
-                      coordination=coordination, faults=faults)
+    where = (str(cache_dir) if cache_dir else None) if scheduler else str(table.cache_dir)
+    return run_table1(workers=workers, cache_dir=where, progress=on_experiments,
+                      coordination=coordination, faults=faults, drift=drift, scheduler=scheduler)
 
 
 def totals(records: list[dict[str, Any]]) -> dict[str, Any]:

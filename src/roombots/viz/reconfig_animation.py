@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -108,9 +109,10 @@ def check_animation(trace: Path, out: Path, *, fps: int, frames: int) -> None:
         raise RoombotsError(f"--fps/--frames: expected positive numbers, got {fps} and {frames}")
 
 
-def animate(trace: Path, out: Path, fps: int = 12, frames: int = 120) -> Path:
-    """Render ``trace`` to ``out`` (.mp4 or .gif, checked first by :func:`check_animation`); returns
-    the path."""
+def animate(trace: Path, out: Path, fps: int = 12, frames: int = 120, *,
+            on_frame: Callable[[int, int], None] | None = None) -> Path:
+    """Render ``trace`` to ``out`` (.mp4 or .gif, checked first by :func:`check_animation`),
+    calling ``on_frame(done, frames)`` after each frame (progress); returns the path."""
     check_animation(trace, out, fps=fps, frames=frames)
     import imageio.v2 as imageio
     import matplotlib
@@ -168,6 +170,8 @@ def animate(trace: Path, out: Path, fps: int = 12, frames: int = 120) -> Path:
             writer.append_data(image)
         else:
             gif_frames.append(image)
+        if on_frame is not None:
+            on_frame(k + 1, frames)
     plt.close(fig)
     if writer is not None:
         writer.close()

@@ -9,7 +9,7 @@ current ``qpos``), so rendering never touches the simulated state.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,8 +68,10 @@ def frame_steps(*, steps: int, timestep_s: float, fps: float) -> list[int]:
     return [min(steps, int(round(j / fps / timestep_s))) for j in range(count)]
 
 
-def record_gait(engine: GaitEngine, gait: Gait, options: VideoOptions | None = None) -> GaitVideo:
-    """Re-simulate one gait with the engine's controls and render a frame every 1/fps s."""
+def record_gait(engine: GaitEngine, gait: Gait, options: VideoOptions | None = None, *,
+                on_frame: Callable[[int, int], None] | None = None) -> GaitVideo:
+    """Re-simulate one gait with the engine's controls and render a frame every 1/fps s;
+    ``on_frame(done, total)`` after each frame (progress)."""
     opt = options or VideoOptions()
     m, s = engine.robot.model, engine.settings
     controls = engine.controller.controls([gait])[0]
@@ -89,6 +91,8 @@ def record_gait(engine: GaitEngine, gait: Gait, options: VideoOptions | None = N
             mujoco.mj_forward(m, view)
             frames.append(renderer.render(view))
             times.append(done * s.timestep_s)
+            if on_frame is not None:
+                on_frame(len(frames), len(wanted))
 
     try:
         snapshot(0)
@@ -138,10 +142,11 @@ def write_png(image: np.ndarray, path: Path) -> Path:
 
 
 def write_gait_video(engine: GaitEngine, gait: Gait, options: VideoOptions, *, mp4: Path,
-                     strip_png: Path | None = None) -> GaitVideo:
+                     strip_png: Path | None = None,
+                     on_frame: Callable[[int, int], None] | None = None) -> GaitVideo:
     """Re-simulate and render one gait (:func:`record_gait`), write the mp4 and, when asked, the
     strip of ``options.strip_frames`` snapshots (the paper's Figs. 11-12)."""
-    video = record_gait(engine, gait, options)
+    video = record_gait(engine, gait, options, on_frame=on_frame)
     write_mp4(video.frames, mp4, video.fps)
     if strip_png is not None:
         write_png(strip(video, options.strip_frames), strip_png)

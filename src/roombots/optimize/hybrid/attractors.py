@@ -16,9 +16,11 @@ Social attractor (p_g of eq. 6), per particle i in combination c:
   its combination keeps searching instead of collapsing onto its own single point.
 
 Carry-over on a change of combination: parameters present in both layouts keep value and
-velocity; parameters gained are drawn uniformly in their bounds with the initial velocity
-(u - x) / 2 towards another uniform point u; parameters lost are forgotten (NaN). The personal
-best is unchanged (it may lie in another combination).
+velocity; parameters lost leave the layout (NaN). A parameter gained takes the value and
+velocity the particle had when it last held it (its *memory*, when given and finite: a joint
+that flips oscillation -> rotation -> oscillation gets its amplitude and offset back);
+otherwise it is drawn uniformly in its bounds with the initial velocity (u - x) / 2 towards
+another uniform point u. The personal best is unchanged (it may lie in another combination).
 """
 
 from __future__ import annotations
@@ -90,16 +92,22 @@ def carry_over(
     periodic: BoolArray,
     u_position: FloatArray,
     u_target: FloatArray,
+    memory_x: FloatArray | None = None,
+    memory_v: FloatArray | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """Positions and velocities after particles changed combination (see module docstring).
 
     u_position, u_target: (P, D) uniforms in [0, 1) for the gained coordinates' value and
-    initial-velocity target.
+    initial-velocity target; memory_x, memory_v: (P, D) last held values (NaN: never held).
     """
     width = upper - lower
     gained = new_active & ~old_active
     fresh_x = lower + u_position * width
     fresh_v = initial_velocity(fresh_x, lower + u_target * width, periodic, width)
+    if memory_x is not None and memory_v is not None:
+        known = np.isfinite(memory_x) & np.isfinite(memory_v)
+        fresh_x = np.where(known, memory_x, fresh_x)
+        fresh_v = np.where(known, memory_v, fresh_v)
     x_new = np.where(gained, fresh_x, x)
     v_new = np.where(gained, fresh_v, v)
     x_new = np.where(new_active, x_new, np.nan)

@@ -1,9 +1,12 @@
 """The two-layer hybrid optimizer (paper Section V.C): mutation of movement types (outer
 layer) and one constricted PSO per combination of types (inner layer, eq. 6).
 
-One iteration t >= 1 (synchronous, whole swarm): (1) every particle's types mutate with the
-rule of :mod:`~roombots.optimize.hybrid.mutation` at P_e(t), P_l(t), P_g(t); (2) particles that
-changed combination carry their parameters over (:mod:`~roombots.optimize.hybrid.attractors`);
+The initial swarm seeds part of the particles in the homogeneous moving combinations
+(:mod:`~roombots.optimize.hybrid.niche`). One iteration t >= 1 (synchronous, whole swarm):
+(1) every particle's types mutate with the rule of :mod:`~roombots.optimize.hybrid.mutation` at
+P_e(t), P_l(t), P_g(t), and moves into combinations at the niche bound k(t) are refused;
+(2) particles that changed combination carry their parameters over, gaining back remembered
+values (:mod:`~roombots.optimize.hybrid.attractors`);
 (3) every particle moves by eq. 6 with its cognitive and social attractors; (4) the batch is
 evaluated; personal, combination and swarm bests are updated in particle order.
 """
@@ -23,27 +26,41 @@ from roombots.optimize.core.seeding import generator, generator_state, restore_g
 from roombots.optimize.core.space import MOVEMENT_TYPES, SearchSpace
 from roombots.optimize.hybrid.attractors import carry_over, cognitive_attractors, social_attractors
 from roombots.optimize.hybrid.mutation import mutate_modes
+from roombots.optimize.hybrid.niche import OuterOptions, enforce_niche, niche_capacity, seed_combinations
 from roombots.optimize.hybrid.pso import PSOOptions, initial_velocity, swarm_step
 from roombots.optimize.hybrid.schedule import ScheduleOptions, probabilities
 
 _STREAMS = ("init", "mutation", "velocity", "carry")
+#: type codes of the moving types (oscillation, rotation): the homogeneous seeds
+_MOVING = tuple(MOVEMENT_TYPES.index(t) for t in ("oscillation", "rotation"))
 
 
 @dataclass(frozen=True, kw_only=True)
 class HybridOptions:
-    """Options of the hybrid optimizer: PSO constants and the mutation schedule."""
+    """Options of the hybrid optimizer: PSO constants, the mutation schedule and the outer
+    layer's diversity rules."""
 
     pso: PSOOptions = field(default_factory=PSOOptions)
     schedule: ScheduleOptions = field(default_factory=ScheduleOptions)
+    outer: OuterOptions = field(default_factory=OuterOptions)
 
     def to_json(self) -> dict[str, Any]:
         """JSON form."""
-        return {"pso": dataclasses.asdict(self.pso), "schedule": dataclasses.asdict(self.schedule)}
+        return {"pso": dataclasses.asdict(self.pso), "schedule": dataclasses.asdict(self.schedule),
+                "outer": dataclasses.asdict(self.outer)}
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any]) -> HybridOptions:
-        """Inverse of :meth:`to_json`."""
-        return cls(pso=PSOOptions(**data["pso"]), schedule=ScheduleOptions(**data["schedule"]))
+        """Inverse of :meth:`to_json`; a document without ``outer`` (written before the outer
+        layer's redesign) gets :meth:`OuterOptions.legacy`, so old checkpoints resume as they ran."""
+        outer = OuterOptions(**data["outer"]) if "outer" in data else OuterOptions.legacy()
+        return cls(pso=PSOOptions(**data["pso"]), schedule=ScheduleOptions(**data["schedule"]), outer=outer)
+
+    @classmethod
+    def legacy(cls) -> HybridOptions:
+        """The outer layer before the redesign (P_e from 0.25, uniform start, no niche bound,
+        fresh draws for gained parameters), for comparisons."""
+        return cls(schedule=ScheduleOptions(explore_start=0.25), outer=OuterOptions.legacy())
 
 
 class HybridPSO(Optimizer):
@@ -69,6 +86,8 @@ class HybridPSO(Optimizer):
         self.modes = np.zeros((p, j), dtype=np.int64)
         self.x = np.full((p, d), np.nan)
         self.v = np.full((p, d), np.nan)
+        self.memory_x = np.full((p, d), np.nan)
+        self.memory_v = np.full((p, d), np.nan)
         self.pbest_x = np.full((p, d), np.nan)
         self.pbest_f = np.full(p, -np.inf)
         self.pbest_modes = np.zeros((p, j), dtype=np.int64)
@@ -118,6 +137,7 @@ class HybridPSO(Optimizer):
             codes = np.flatnonzero(self._allowed[col])
             self.modes[:, col] = codes[np.minimum((u[:, col] * counts[col]).astype(int),
                                                   counts[col] - 1)]
+        self.modes = seed_combinations(self.modes, self._allowed, _MOVING, self.options.outer.seed_fraction)
         width = self._upper - self._lower
         x = self._lower + rng.random(self.x.shape) * width
         target = self._lower + rng.random(self.x.shape) * width
@@ -125,6 +145,15 @@ class HybridPSO(Optimizer):
         active = self._active(self.modes)
         self.x = np.where(active, x, np.nan)
         self.v = np.where(active, v, np.nan)
+        if self.options.outer.remember:
+            self.memory_x, self.memory_v = x, v
+
+    def _remember(self) -> None:
+        """Memory of every coordinate a particle holds now (the others keep their last value)."""
+        if self.options.outer.remember:
+            held = np.isfinite(self.x)
+            self.memory_x = np.where(held, self.x, self.memory_x)
+            self.memory_v = np.where(held, self.v, self.memory_v)
 
     def _mutate(self) -> None:
         probs = probabilities(self.iteration, self.config.iterations, self.options.schedule)
@@ -137,6 +166,9 @@ class HybridPSO(Optimizer):
             probs=probs,
             rng=self._rng["mutation"],
         )
+        capacity = niche_capacity(self.iteration, self.config.iterations, self.config.particles,
+                                  self.options.outer, self.options.schedule)
+        new = enforce_niche(self.modes, new, capacity)
         rng = self._rng["carry"]
         u_position, u_target = rng.random(self.x.shape), rng.random(self.x.shape)
         self.x, self.v = carry_over(
@@ -149,6 +181,8 @@ class HybridPSO(Optimizer):
             periodic=self._periodic,
             u_position=u_position,
             u_target=u_target,
+            memory_x=self.memory_x if self.options.outer.remember else None,
+            memory_v=self.memory_v if self.options.outer.remember else None,
         )
         self.modes = new
 
@@ -179,6 +213,7 @@ class HybridPSO(Optimizer):
         )
         self.x = np.where(active, x, np.nan)
         self.v = np.where(active, v, np.nan)
+        self._remember()
 
     def _propose(self) -> list[Candidate]:
         if self.iteration == 0:
@@ -206,6 +241,8 @@ class HybridPSO(Optimizer):
             "modes": self.modes,
             "x": self.x,
             "v": self.v,
+            "memory_x": self.memory_x,
+            "memory_v": self.memory_v,
             "pbest_x": self.pbest_x,
             "pbest_f": self.pbest_f,
             "pbest_modes": self.pbest_modes,
@@ -217,6 +254,8 @@ class HybridPSO(Optimizer):
     def _set_internal_state(self, state: dict[str, Any]) -> None:
         for name in ("modes", "x", "v", "pbest_x", "pbest_f", "pbest_modes", "lone"):
             setattr(self, name, np.array(state[name]))
+        for name in ("memory_x", "memory_v"):  # absent in checkpoints from before the memory
+            setattr(self, name, np.array(state[name]) if name in state else np.full(self.x.shape, np.nan))
         self.combo_best = {
             k: (float(e["f"]), np.array(e["x"])) for k, e in state["combo_best"].items()
         }

@@ -26,7 +26,8 @@ from roombots.errors import RoombotsError
 class ScheduleOptions:
     """Shape of the three mutation probabilities (all dimensionless; positions are progress s).
 
-    explore_start, explore_end: P_e at s=0 and s=1 (0.25 -> 0.005);
+    explore_start, explore_end: P_e at s=0 and s=1 (0.05 -> 0.005; per joint: on a 6-joint
+    robot 0.05 changes a particle's combination in 26 % of iterations, the old 0.25 in 82 %);
     explore_midpoint, explore_width: sigmoid centre and width of P_e (0.3, 0.08);
     local_peak, local_center, local_sigma: height, centre and width of the P_l gaussian
     (0.25 at s=0.5, sigma 0.12);
@@ -34,7 +35,7 @@ class ScheduleOptions:
     global_midpoint, global_width: sigmoid centre and width of P_g (0.65, 0.08).
     """
 
-    explore_start: float = 0.25
+    explore_start: float = 0.05
     explore_end: float = 0.005
     explore_midpoint: float = 0.3
     explore_width: float = 0.08

@@ -9,7 +9,10 @@ and ends with exactly the evaluations and the best of an uninterrupted run.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
+import sqlite3
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -20,7 +23,8 @@ from roombots.optimize.core.base import Optimizer
 from roombots.optimize.core.candidates import Candidate, EvalResult
 from roombots.optimize.core.gait_space import GaitSearchSpace
 from roombots.optimize.runs.factory import make_optimizer, restore_optimizer
-from roombots.optimize.runs.store import DONE, EvaluationRow, ExperimentStore
+from roombots.optimize.runs.store import DONE, LEGACY_FORMATS, EvaluationRow, ExperimentStore
+from roombots.physics.options import PHYSICS_MODEL_VERSION
 from roombots.robot.description import RobotDescription
 from roombots.robot.loader import load_robot
 from roombots.sim.controller import GaitController
@@ -73,11 +77,48 @@ class RunSpec:
         return evaluation_settings(self.duration_s)
 
     def to_json(self) -> dict[str, Any]:
-        """The ``runs.settings`` document."""
-        return {"robot": self.robot, "mode": self.mode, "optimizer": self.optimizer, "seed": self.seed,
-                "particles": self.particles, "iterations": self.iterations,
+        """The ``runs.settings`` document: the run's identity. The robot enters by name and content
+        hash (:func:`robot_sha256`), not by the path of its file; the physics-model version and
+        the evaluation settings (MuJoCo version included) make a run of another model another run."""
+        desc = load_robot(self.robot)
+        return {"robot": desc.name, "robot_sha256": robot_sha256(desc),
+                "physics_model_version": PHYSICS_MODEL_VERSION, "mode": self.mode, "optimizer": self.optimizer,
+                "seed": self.seed, "particles": self.particles, "iterations": self.iterations,
                 "fixed": [list(p) for p in self.fixed], "r_max": math.pi / 2,
                 "evaluation": self.evaluation.to_json()}
+
+
+def robot_document(description: RobotDescription) -> dict[str, Any]:
+    """What defines a robot's simulation: name, modules, docks, initial angles (rad, full
+    precision) and actuated joints (not its description text or where it was read from)."""
+    return {"name": description.name, "modules": list(description.modules),
+            "docks": [[str(d.a), str(d.b), d.rotation] for d in description.docks],
+            "initial_angles": {j: float(a) for j, a in sorted(description.initial_angles.items())},
+            "actuated": list(description.actuated)}
+
+
+def robot_sha256(description: RobotDescription) -> str:
+    """SHA-256 of :func:`robot_document` as canonical JSON (sorted keys, repr floats)."""
+    text = json.dumps(robot_document(description), sort_keys=True, allow_nan=False)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def identity_problem(stored: dict[str, Any], wanted: dict[str, Any]) -> str | None:
+    """Why a stored run is not the run ``wanted`` describes (None when it is): a run of an old
+    store (no content hash), another robot, another physics model, or other settings."""
+    if "robot_sha256" not in stored:
+        return (f"was stored in format {LEGACY_FORMATS[0]} (identified by the robot file's path, not its "
+                "content) and cannot be resumed; its evaluations stay readable (gait best, gait export): "
+                "start a new run")
+    if stored.get("robot_sha256") != wanted.get("robot_sha256"):
+        return (f"was made with another robot {stored.get('robot')!r} (content sha256 "
+                f"{str(stored.get('robot_sha256'))[:12]}, now {str(wanted.get('robot_sha256'))[:12]}: the robot "
+                "file changed?); start a new run")
+    if stored.get("physics_model_version") != wanted.get("physics_model_version"):
+        return (f"was made with physics model {stored.get('physics_model_version')}, this is "
+                f"{wanted.get('physics_model_version')}; start a new run")
+    diff = differences(stored, wanted)
+    return f"has other settings ({'; '.join(diff)})" if diff else None
 
 
 def differences(stored: dict[str, Any], wanted: dict[str, Any]) -> list[str]:
@@ -143,9 +184,11 @@ class Experiment:
         """A new run (all inputs are checked before anything is stored)."""
         desc, space = cls._parts(spec)
         optimizer = cls._fresh(spec, space)
+        settings = spec.to_json()
         own = executor is None
         executor = executor or make_executor(desc, spec.evaluation, scheduler=scheduler, threads=threads)
-        run_id = store.create_run(spec.to_json())
+        run_id = store.create_run(settings)
+        store.claim(run_id)
         return cls(store=store, run_id=run_id, spec=spec, description=desc, space=space, optimizer=optimizer,
                    executor=executor, owns_executor=own)
 
@@ -154,10 +197,11 @@ class Experiment:
                scheduler: str | None = None, threads: int | None = None) -> Experiment:
         """Continue run ``run_id``, whose settings must equal ``spec``'s."""
         row = store.run(run_id)
-        diff = differences(row.settings, spec.to_json())
-        if diff:
-            raise RoombotsError(f"{store.path}: --resume: run {run_id} has other settings ({'; '.join(diff)})")
+        problem = identity_problem(row.settings, spec.to_json())
+        if problem is not None:
+            raise RoombotsError(f"{store.path}: --resume: run {run_id} {problem}")
         desc, space = cls._parts(spec)
+        store.claim(run_id)
         checkpoint = store.checkpoint(run_id)
         optimizer = cls._fresh(spec, space) if checkpoint is None else restore_optimizer(space, checkpoint[1])
         if optimizer.evaluations != store.count(run_id):
@@ -200,8 +244,12 @@ class Experiment:
                               params={k: float(v) for k, v in c.params.items()}, fitness=r.fitness,
                               status=r.status, seconds=r.seconds, distance_m=r.distance_m)
                 for c, r in zip(candidates, results, strict=True)]
-        self.store.record_iteration(self.run_id, rows, state=self.optimizer.state(),
-                                    iteration=self.optimizer.iteration, done=self.optimizer.done)
+        try:
+            self.store.record_iteration(self.run_id, rows, state=self.optimizer.state(),
+                                        iteration=self.optimizer.iteration, done=self.optimizer.done)
+        except sqlite3.IntegrityError:  # a writer that did not claim the run (the claim prevents this)
+            raise RoombotsError(f"{self.store.path}: run {self.run_id} in use: iteration {candidates[0].iteration} "
+                                "was stored by another process (this one's was not stored)") from None
         self.new_evaluations += len(rows)
 
     def report(self) -> IterationReport:
@@ -227,7 +275,8 @@ class Experiment:
                 on_iteration(self.report())
 
     def close(self) -> None:
-        """Release the executor if this experiment made it."""
+        """Release the run's lock, and the executor if this experiment made it."""
+        self.store.release(self.run_id)
         if self.owns_executor:
             self.executor.close()
 
@@ -249,13 +298,14 @@ def best_gait_file(store: ExperimentStore, run_id: int) -> tuple[GaitFile, Evalu
     best = store.best(run_id)
     if best is None:
         raise RoombotsError(f"{store.path}: run {run_id} has no evaluations yet")
-    desc = load_robot(row.robot)
+    name = row.robot if "robot_sha256" in row.settings else load_robot(row.robot).name  # /1: a path or name
     settings = EvaluationSettings.from_json(row.settings["evaluation"], source=f"{store.path}: run {run_id}")
-    gait = Gait(robot=desc.name, modes=dict(best.modes),
+    gait = Gait(robot=name, modes=dict(best.modes),
                 R={k[2:]: v for k, v in best.params.items() if k.startswith("R:")},
                 X={k[2:]: v for k, v in best.params.items() if k.startswith("X:")},
                 psi={k[4:]: v for k, v in best.params.items() if k.startswith("psi:")})
-    result = {"fitness": best.fitness, "status": best.status, "distance_m": best.distance_m}
+    result = {"fitness": best.fitness, "status": best.status, "distance_m": best.distance_m,
+              "physics_model_version": row.settings.get("physics_model_version")}  # None: not recorded
     return GaitFile(gait=gait, settings=settings, result=result), best
 
 

@@ -6,20 +6,34 @@ the run's status), so a kill -9 loses at most the iteration in flight and never 
 evaluations without the matching checkpoint. Floats are SQLite REALs (IEEE doubles, exact);
 modes and parameters are JSON (``repr`` floats round-trip exactly).
 
-Tables (format ``roombots-runs/1``):
+Tables (format ``roombots-runs/2``):
 
 - ``runs(id, robot, mode, optimizer, seed, particles, iterations, settings, status, created,
   updated)``: ``settings`` is the run's whole specification as JSON (equal settings = same
-  run); ``status`` is ``running`` or ``done``.
+  run): the robot's name and content hash (``robot_sha256``, never its file's path), the
+  physics-model version, the optimizer, budget and evaluation settings; ``status`` is
+  ``running`` or ``done``.
 - ``evaluations(run_id, iteration, particle, modes, params, fitness, status, seconds,
   distance_m)``: ``modes`` is ``{joint: type}``, ``params`` ``{name: rad}``; fitness in m/s.
 - ``checkpoints(run_id, iteration, state, created)``: the latest optimizer state of each run
   (``iteration`` = iterations told so far), replaced every iteration.
+
+Old databases: a ``roombots-runs/1`` file (runs identified by the robot file's path) is
+migrated when opened for writing: its rows are kept as they are and its format becomes /2; its
+runs stay readable (``gait best``, ``gait export``, fig10 documents) but cannot be resumed
+(they carry no content hash). Read-only opens read /1 files without changing them. Any other
+format is refused with one line.
+
+A process driving a run holds a lock on it (:meth:`ExperimentStore.claim`: a POSIX byte-range
+lock at offset ``run id`` of ``DB-runs.lock``, released when the process ends, even by kill -9),
+so a second process resuming the same run is told "run in use".
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
+import os
 import sqlite3
 import time
 from collections.abc import Iterator, Mapping, Sequence
@@ -29,7 +43,9 @@ from typing import Any
 
 from roombots.errors import RoombotsError
 
-STORE_FORMAT = "roombots-runs/1"
+STORE_FORMAT = "roombots-runs/2"
+LEGACY_FORMATS = ("roombots-runs/1",)
+"""Formats migrated to :data:`STORE_FORMAT` on a writable open (rows kept; runs not resumable)."""
 RUNNING = "running"
 DONE = "done"
 
@@ -97,32 +113,98 @@ class ExperimentStore:
     def __init__(self, path: Path, connection: sqlite3.Connection) -> None:
         self.path = path
         self.db = connection
+        self._locks: dict[int, int] = {}
+        """Run id -> descriptor of the lock file, for the runs this store claimed."""
 
     @classmethod
     def open(cls, path: str | Path, *, create: bool = True) -> ExperimentStore:
-        """Open (and by default create) the database at ``path``."""
+        """Open the database at ``path`` for writing (made if absent, a /1 file migrated), or with
+        ``create=False`` read-only: then nothing is created or changed (a missing file, a folder
+        or a file that is not a store is one line)."""
         path = Path(path)
-        if not create and not path.exists():
-            raise RoombotsError(f"{path}: no such experiment database")
+        if not create:
+            return cls._open_read_only(path)
+        if path.is_dir():
+            raise RoombotsError(f"{path}: is a directory, not an experiment database")
         path.parent.mkdir(parents=True, exist_ok=True)
         try:
             db = sqlite3.connect(path, timeout=60.0, isolation_level=None)
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=FULL")
             db.execute("PRAGMA foreign_keys=ON")
-            db.executescript(_SCHEMA)
-            row = db.execute("SELECT value FROM meta WHERE key = 'format'").fetchone()
-            if row is None:
+            row = _format(db)
+            if row is not None and row not in (STORE_FORMAT, *LEGACY_FORMATS):
+                db.close()
+                raise RoombotsError(f"{path}: format {row!r} is not {STORE_FORMAT!r} (a newer roombots wrote it?)")
+            db.executescript(_SCHEMA)  # idempotent
+            db.execute("BEGIN IMMEDIATE")
+            if _format(db) is None:
                 db.execute("INSERT OR IGNORE INTO meta VALUES ('format', ?)", (STORE_FORMAT,))
-            elif row[0] != STORE_FORMAT:
-                raise RoombotsError(f"{path}: format {row[0]!r} is not {STORE_FORMAT!r}")
+            else:
+                marks = ",".join("?" * len(LEGACY_FORMATS))
+                db.execute(f"UPDATE meta SET value = ? WHERE key = 'format' AND value IN ({marks})",
+                           (STORE_FORMAT, *LEGACY_FORMATS))
+            if db.in_transaction:
+                db.execute("COMMIT")
+        except sqlite3.DatabaseError as exc:
+            raise RoombotsError(f"{path}: not a usable experiment database ({exc})") from None
+        return cls(path, db)
+
+    @classmethod
+    def _open_read_only(cls, path: Path) -> ExperimentStore:
+        if not path.exists():
+            raise RoombotsError(f"{path}: no such experiment database")
+        if not path.is_file():
+            raise RoombotsError(f"{path}: is not a file (expected an experiment database)")
+        try:
+            # no -wal file: no writer is active and every commit is in the main file, which is then
+            # read as immutable (a plain read-only open would create the -wal and -shm files)
+            quiet = not path.with_name(path.name + "-wal").exists()
+            uri = f"{path.resolve().as_uri()}?mode=ro" + ("&immutable=1" if quiet else "")
+            db = sqlite3.connect(uri, uri=True, timeout=60.0, isolation_level=None)
+            row = _format(db)
+            if row is None:
+                db.close()
+                raise RoombotsError(f"{path}: not an experiment database (no format entry)")
+            if row not in (STORE_FORMAT, *LEGACY_FORMATS):
+                db.close()
+                raise RoombotsError(f"{path}: format {row!r} is not {STORE_FORMAT!r} (a newer roombots wrote it?)")
         except sqlite3.DatabaseError as exc:
             raise RoombotsError(f"{path}: not a usable experiment database ({exc})") from None
         return cls(path, db)
 
     def close(self) -> None:
-        """Close the connection."""
+        """Close the connection (and release the runs this store claimed)."""
+        for fd in self._locks.values():
+            os.close(fd)
+        self._locks.clear()
         self.db.close()
+
+    # -- run locks ------------------------------------------------------------------------
+    @property
+    def lock_path(self) -> Path:
+        """The lock file of the runs being driven (``DB-runs.lock``)."""
+        return self.path.with_name(self.path.name + "-runs.lock")
+
+    def claim(self, run_id: int) -> None:
+        """Lock run ``run_id`` for this process until :meth:`release` or :meth:`close` (or the
+        process's end); RoombotsError "run in use" if another process holds it."""
+        if run_id in self._locks:
+            return
+        fd = os.open(self.lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB, 1, run_id)
+        except OSError:
+            os.close(fd)
+            raise RoombotsError(f"{self.path}: run {run_id} in use: another process is writing it "
+                                "(wait for it to end, or resume another run)") from None
+        self._locks[run_id] = fd
+
+    def release(self, run_id: int) -> None:
+        """Give up the lock of run ``run_id`` (taken by :meth:`claim`)."""
+        fd = self._locks.pop(run_id, None)
+        if fd is not None:
+            os.close(fd)
 
     def __enter__(self) -> ExperimentStore:
         return self
@@ -226,6 +308,14 @@ class ExperimentStore:
             "SELECT * FROM evaluations WHERE run_id = ? AND fitness IS NOT NULL"
             " ORDER BY fitness DESC, iteration, particle LIMIT 1", (run_id,)).fetchone()
         return None if row is None else _evaluation_row(row)
+
+
+def _format(db: sqlite3.Connection) -> str | None:
+    """The ``meta`` format entry, None in an empty database (no ``meta`` table yet)."""
+    if db.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'meta'").fetchone() is None:
+        return None
+    row = db.execute("SELECT value FROM meta WHERE key = 'format'").fetchone()
+    return None if row is None else str(row[0])
 
 
 def _run_row(row: Sequence[Any]) -> RunRow:

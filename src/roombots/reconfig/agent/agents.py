@@ -59,7 +59,7 @@ from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig.agent.agent_options import AgentOptions, Decision
 from roombots.reconfig.agent.beliefs import own_knowledge, public_knowledge
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy, away_from, force_vector, greedy_pause
-from roombots.reconfig.agent.locks import asked_to_make_way, blockers, locks_in
+from roombots.reconfig.agent.locks import asked_to_make_way, blockers, fill_blockers, fill_locks, locks_in
 from roombots.reconfig.agent.messages import Pose, SeedMessage, StatusMessage
 from roombots.reconfig.agent.step_order import ranked_steps
 from roombots.reconfig.grid.knowledge import Knowledge
@@ -272,7 +272,7 @@ class Controller:
             decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True, may_pause=not asked)
         if decision is None:
             self.stuck += 1
-            self.blockers = blockers(self, target, neighbours)
+            self.blockers = tuple(dict.fromkeys(self.blockers + blockers(self, target, neighbours)))
             decision = Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
         return decision
 
@@ -285,8 +285,13 @@ class Controller:
         claim = None if self.claimed is not None else target
         if fill:
             plan = self.fill_plan(seed, knowledge, v, detours)
-            if plan is not None and self.options.fill_exits and self.into_pocket(plan, knowledge):
-                plan = None
+            locked: tuple[int, ...] = ()
+            if plan is not None and self.options.fill_exits:
+                locked = fill_locks(self, plan, neighbours)
+                if locked or self.into_pocket(plan, knowledge):
+                    plan = None
+                if locked:  # it has the priority of a claimant: the locked ones make way
+                    self.blockers = tuple(dict.fromkeys(self.blockers + locked))
             if plan is not None:
                 self.plan = plan[1:]
                 if not plan:
@@ -296,6 +301,8 @@ class Controller:
                 bare = self.knowledge_without_neighbours(target)
                 if self.fill_plan(seed, bare, v, detours) is not None:
                     self.blocked_waits += 1
+                    if self.options.fill_exits:  # the claimant goes first: unclaimed ones make way
+                        self.blockers = locked or fill_blockers(self, seed, v, detours)
                     return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
             self.blocked_waits = 0
         if (may_pause and self.options.strategy is Strategy.GREEDY and self.claimed is None

@@ -7,12 +7,13 @@ have claimed, the metamodules it heard of), and the public one that every contro
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Iterable, Mapping, Sequence
 
 from roombots.lattice.cells import Cell
 from roombots.reconfig.agent.messages import StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
-from roombots.reconfig.grid.knowledge import Knowledge
+from roombots.reconfig.grid.knowledge import Knowledge, shared
 from roombots.reconfig.grid.ports import frame_of
 from roombots.reconfig.grid.reach import CONFIGURATIONS
 from roombots.reconfig.grid.world import World, socket_sites
@@ -49,14 +50,36 @@ def own_knowledge(*, ident: int, seeds: Sequence[Seed], world: World, tables: Ta
             frame = frame_of(pose.foot, pose.rotation)
             bodies.update(apply_halfcells(frame, tables.clouds.halfcells(msg.kind, pose.config)))
             body_cells.update(pose.cells)
-    return Knowledge(world=world, occupied=frozenset(occupied - body_cells),
-                     bodies=frozenset(bodies), body_cells=frozenset(body_cells),
-                     no_stand=frozenset(_no_stand(seeds, done, target) - occupied - body_cells),
-                     sockets=frozenset(socket_sites(structure, world)))
+    return shared(Knowledge(world=world, occupied=frozenset(occupied - body_cells),
+                            bodies=frozenset(bodies), body_cells=frozenset(body_cells),
+                            no_stand=frozenset(_no_stand(seeds, done, target) - occupied - body_cells),
+                            sockets=frozenset(socket_sites(structure, world))))
+
+
+_PUBLIC: OrderedDict[tuple[object, ...], Knowledge] = OrderedDict()
+PUBLIC_SIZE = 64
+"""Public knowledges kept, least recently used dropped (asked for at every decision; a few per
+seed and structure; each holds the memos of its approach-layer computation, so few are kept)."""
 
 
 def public_knowledge(*, kind: MetamoduleType, seeds: Sequence[Seed], world: World, tables: Tables,
                      target: int, filled: Iterable[int]) -> Knowledge:
+    """Public data only (see :func:`_public_knowledge`), memoised on what it depends on."""
+    done = frozenset(filled)
+    key = (kind, tables.clouds, tuple(seeds), world, target, done)
+    found = _PUBLIC.get(key)
+    if found is None:
+        found = _PUBLIC[key] = _public_knowledge(kind=kind, seeds=seeds, world=world, tables=tables,
+                                                 target=target, filled=done)
+        if len(_PUBLIC) > PUBLIC_SIZE:
+            _PUBLIC.popitem(last=False)
+    else:
+        _PUBLIC.move_to_end(key)
+    return found
+
+
+def _public_knowledge(*, kind: MetamoduleType, seeds: Sequence[Seed], world: World, tables: Tables,
+                      target: int, filled: Iterable[int]) -> Knowledge:
     """Public data only: the world, the filled seeds and the seeds' cells (no neighbours, no
     claims). A filled seed counts as the union of the hemispheres of every configuration that
     fills it, so the result is the same for every controller and every run (a sound,
@@ -68,6 +91,6 @@ def public_knowledge(*, kind: MetamoduleType, seeds: Sequence[Seed], world: Worl
         for frame, configs in seed_goals(kind, seeds[i]).items():
             for index in configs:
                 bodies.update(apply_halfcells(frame, tables.clouds.halfcells(kind, CONFIGURATIONS[index])))
-    return Knowledge(world=world, bodies=frozenset(bodies), body_cells=frozenset(structure),
-                     no_stand=frozenset(_no_stand(seeds, done, target) - structure),
-                     sockets=frozenset(socket_sites(structure, world)))
+    return shared(Knowledge(world=world, bodies=frozenset(bodies), body_cells=frozenset(structure),
+                            no_stand=frozenset(_no_stand(seeds, done, target) - structure),
+                            sockets=frozenset(socket_sites(structure, world))))

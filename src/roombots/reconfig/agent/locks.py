@@ -15,8 +15,10 @@ import numpy as np
 
 from roombots.reconfig.agent.beliefs import own_knowledge
 from roombots.reconfig.agent.messages import StatusMessage
+from roombots.reconfig.grid.motion import Move
 from roombots.reconfig.grid.ports import frame_of
-from roombots.reconfig.planning.planner import State, has_exit
+from roombots.reconfig.planning.planner import State, after, has_exit
+from roombots.reconfig.planning.recipe import Seed
 
 if TYPE_CHECKING:
     from roombots.reconfig.agent.agents import Controller
@@ -47,6 +49,37 @@ def locks_in(c: Controller, after_move: State, neighbours: dict[int, StatusMessa
         if not neighbour_free(c, msg, [*others, end]) and neighbour_free(c, msg, [*others, here]):
             return True
     return False
+
+
+def locked_in(c: Controller, after_move: State, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
+    """The neighbours that :func:`locks_in` protects: near the end of a move to ``after_move``,
+    a free step now and none after it (all of them, not only the first)."""
+    end = c.status(c.now_s, state=after_move)
+    here = c.status(c.now_s)
+    out = []
+    for ident, msg in neighbours.items():
+        if float(np.linalg.norm(np.subtract(msg.foot.cell, end.foot.cell))) > LOCK_RANGE_CELLS:
+            continue
+        others = [m for i, m in neighbours.items() if i != ident] + list(c.structure.values())
+        if not neighbour_free(c, msg, [*others, end]) and neighbour_free(c, msg, [*others, here]):
+            out.append(ident)
+    return tuple(out)
+
+
+def fill_locks(c: Controller, plan: list[Move], neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
+    """The neighbours that the first step of fill ``plan`` (one with a latch: into an approach
+    layer or onto the seed's site) would leave with nothing free while they have a free step now
+    (:func:`locked_in`, the walking steps' lock rule; ``AgentOptions.fill_exits``)."""
+    if not plan or plan[0].latch is None:
+        return ()
+    return locked_in(c, after(c.kind, c.tables, plan[0]), neighbours)
+
+
+def fill_blockers(c: Controller, seed: Seed, v: np.ndarray, detours: bool) -> tuple[int, ...]:
+    """The neighbours without which controller ``c`` would have a plan filling ``seed``
+    (``AgentOptions.fill_exits``)."""
+    return tuple(i for i in c.neighbours()
+                 if c.fill_plan(seed, c.knowledge(seed.index, leave_out=frozenset({i})), v, detours) is not None)
 
 
 def blockers(c: Controller, target: int, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:

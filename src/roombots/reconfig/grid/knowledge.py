@@ -8,6 +8,7 @@ leg). It never changes, so it memoises what it computed.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -28,6 +29,8 @@ from roombots.reconfig.grid.waypoints import Waypoints, leg_graph
 from roombots.reconfig.grid.world import World
 from roombots.robot.metamodule import MetamoduleType
 
+__all__ = ["INTERNED_SIZE", "Knowledge", "apply", "shared"]
+
 T = TypeVar("T")
 
 
@@ -36,6 +39,32 @@ def apply(frame: LatticeTransform, cells: Iterable[Cell]) -> list[Cell]:
     (r0, r1, r2), (tx, ty, tz) = frame.rotation, frame.translation
     return [(r0[0] * x + r0[1] * y + r0[2] * z + tx, r1[0] * x + r1[1] * y + r1[2] * z + ty,
              r2[0] * x + r2[1] * y + r2[2] * z + tz) for x, y, z in cells]
+
+
+class _Recent:
+    """A bounded memo (least recently used entries dropped) of waypoint tables by what they
+    depend on: the leg graph, the solid cells and the bodies near one foot frame. Knowledges that
+    agree there (a metamodule walking an open floor, at any position) share one table and its
+    distances."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.entries: OrderedDict[Hashable, Waypoints] = OrderedDict()
+
+    def get(self, key: Hashable) -> Waypoints | None:
+        found = self.entries.get(key)
+        if found is not None:
+            self.entries.move_to_end(key)
+        return found
+
+    def put(self, key: Hashable, value: Waypoints) -> Waypoints:
+        self.entries[key] = value
+        if len(self.entries) > self.size:
+            self.entries.popitem(last=False)
+        return value
+
+
+_SHARED_WAYPOINTS = _Recent(512)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -114,14 +143,37 @@ class Knowledge:
         found = self._waypoints.get(key)
         if found is None:
             graph = leg_graph(table, kind)
-            world = [tuple(c) for c in place_cells(frame, graph.cells).tolist()]
-            blocked = graph.touching(np.array([self.solid(c) for c in world], dtype=bool))
-            near = np.array([c in self.body_cells for c in world], dtype=bool)
-            if near.any():
-                local = set(apply_halfcells(frame.inverse(), self.bodies))
-                blocked |= graph.touching(near) & graph.entering(local)
-            found = self._waypoints[key] = Waypoints(graph, ~(blocked | graph.self_hit))
+            placed = place_cells(frame, graph.cells)
+            cellwise = bool(self.body_cells or self.occupied or self.world.obstacles)
+            world = [tuple(c) for c in placed.tolist()] if cellwise else []
+            solid = self._solid_mask(placed, world)
+            near = (np.array([c in self.body_cells for c in world], dtype=bool) if self.body_cells
+                    else np.zeros(len(placed), dtype=bool))
+            shared: tuple[object, ...] = (id(graph), solid.tobytes(), near.tobytes())
+            if near.any():  # only the half-cells a leg can enter matter
+                local = {h for h in apply_halfcells(frame.inverse(), self.bodies) if h in graph.half_index}
+                shared += (frozenset(local),)
+            found = _SHARED_WAYPOINTS.get(shared)
+            if found is None or found.graph is not graph:
+                blocked = graph.touching(solid)
+                if near.any():
+                    blocked |= graph.touching(near) & graph.entering(local)
+                found = _SHARED_WAYPOINTS.put(shared, Waypoints(graph, ~(blocked | graph.self_hit)))
+            self._waypoints[key] = found
         return found
+
+    def _solid_mask(self, placed: np.ndarray, world: list[Cell]) -> np.ndarray:
+        """``solid(c)`` for the rows of ``placed`` (world cells ``world``): vectorised for the
+        world box and its walls; cell by cell where obstacles or reserved cells exist."""
+        w = self.world
+        if self.occupied or w.obstacles:
+            return np.array([self.solid(c) for c in world], dtype=bool)
+        x, y, z = placed[:, 0], placed[:, 1], placed[:, 2]
+        solid: np.ndarray = ~((x >= w.floor_min[0]) & (x <= w.floor_max[0]) & (y >= w.floor_min[1])
+                              & (y <= w.floor_max[1]) & (z >= 0) & (z < w.height))
+        for wall in w.walls:
+            solid |= placed[:, 0 if wall.axis == "x" else 1] == wall.at
+        return solid
 
     def can_stand(self, cells: Iterable[Cell]) -> bool:
         """True when the metamodule may stand in ``cells``."""
@@ -143,3 +195,24 @@ class Knowledge:
         found |= {s for s in self.sockets if manhattan(s.cell, cell) <= radius
                   and not self.blocked(s.cell)}
         return sorted(found)
+
+
+_INTERNED: OrderedDict[Knowledge, Knowledge] = OrderedDict()
+INTERNED_SIZE = 128
+"""Knowledges kept by :func:`shared` (least recently used dropped)."""
+
+
+def shared(knowledge: Knowledge) -> Knowledge:
+    """The one live ``Knowledge`` equal to ``knowledge`` (this one when there is none): equal
+    knowledges then share their memos (cloud verdicts, waypoint tables, cached results), so a
+    controller that decides again in the same surroundings, or several that share the public
+    view, check nothing twice. Knowledge never changes, so this changes no answer."""
+    found = _INTERNED.get(knowledge)
+    if found is not None:
+        _INTERNED.move_to_end(knowledge)
+        return found
+    _INTERNED[knowledge] = knowledge
+    if len(_INTERNED) > INTERNED_SIZE:
+        _INTERNED.popitem(last=False)
+    return knowledge
+

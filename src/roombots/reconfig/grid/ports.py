@@ -63,15 +63,28 @@ def rotation_of_frame(frame: LatticeTransform) -> int:
     raise AssertionError("frame tangent not perpendicular to its normal")
 
 
-def frame_of(site: Site, rotation: int) -> LatticeTransform:
-    """The end frame latched at ``site`` with connector rotation ``rotation``."""
-    tangent = rot.apply(rot.quarter_turn(site.normal, rotation), face_tangent(face_name(site.normal)))
-    ex = np.negative(np.asarray(site.normal, dtype=int))
+def _frame_rotation(normal: Cell, rotation: int) -> rot.Rotation:
+    """The rotation of the end frame at a site of ``normal`` with connector rotation ``rotation``:
+    columns -normal, the turned face tangent and their cross product."""
+    tangent = rot.apply(rot.quarter_turn(normal, rotation), face_tangent(face_name(normal)))
+    ex = np.negative(np.asarray(normal, dtype=int))
     ey = np.asarray(tangent, dtype=int)
     ez = np.cross(ex, ey)
     m = np.stack([ex, ey, ez], axis=1)
-    rows = tuple(tuple(int(v) for v in row) for row in m)
-    return LatticeTransform(rows, site.cell)  # type: ignore[arg-type]
+    return tuple(tuple(int(v) for v in row) for row in m)  # type: ignore[return-value]
+
+
+_FRAME_ROTATIONS: dict[tuple[Cell, int], rot.Rotation] = {}
+"""(normal, connector rotation) -> frame rotation: 6 x 4 entries, computed on first use."""
+
+
+def frame_of(site: Site, rotation: int) -> LatticeTransform:
+    """The end frame latched at ``site`` with connector rotation ``rotation``."""
+    key = (site.normal, rotation)
+    rows = _FRAME_ROTATIONS.get(key)
+    if rows is None:
+        rows = _FRAME_ROTATIONS[key] = _frame_rotation(site.normal, rotation)
+    return LatticeTransform(rows, site.cell)
 
 
 def floor_site(x: int, y: int) -> Site:

@@ -24,6 +24,7 @@ from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig.grid.motion import Move
 from roombots.reconfig.grid.ports import Site, site_of_frame
 from roombots.reconfig.grid.reach import CONFIG_INDEX, CONFIGURATIONS
+from roombots.reconfig.planning.layer_memo import LAYERS
 from roombots.reconfig.planning.planner import (
     PREFERENCE,
     REACH_RADIUS,
@@ -102,7 +103,7 @@ def approach_states(kind: MetamoduleType, tables: Tables, seed: Seed,
     (with direct paths only unless ``detours``). Memoised on everything it depends on (it is a
     pure function of public data).
     """
-    key = (kind, seed, detours, knowledge.world, knowledge.occupied, knowledge.bodies,
+    key = (kind, tables.clouds, seed, detours, knowledge.world, knowledge.occupied, knowledge.bodies,
            knowledge.body_cells, knowledge.no_stand, knowledge.sockets)
     found = _APPROACH.get(key)
     if found is not None:
@@ -127,7 +128,7 @@ def predecessors(kind: MetamoduleType, tables: Tables, layer: Approach,
                  knowledge: Knowledge, detours: bool = True) -> Approach:
     """States from which one free step (static knowledge; direct only unless ``detours``) ends
     in a state of ``layer``."""
-    key = ("pre", kind, detours, frozenset(layer.items()),
+    key = ("pre", kind, tables.clouds, detours, frozenset(layer.items()),
            knowledge.world, knowledge.bodies, knowledge.body_cells, knowledge.no_stand,
            knowledge.sockets)
     found = _APPROACH.get(key)
@@ -168,7 +169,15 @@ def approach_layers(kind: MetamoduleType, tables: Tables, seed: Seed,
                     knowledge: Knowledge, depth: int = APPROACH_DEPTH,
                     detours: bool = True) -> list[Approach]:
     """The approach states of a seed and their predecessors, layer by layer outwards (with
-    direct steps and folds only unless ``detours``)."""
+    direct steps and folds only unless ``detours``); seeds whose surroundings are translated
+    copies of each other share one computation (``layer_memo``)."""
+    return LAYERS.get(kind, seed, knowledge, depth, detours,
+                      lambda: compute_layers(kind, tables, seed, knowledge, depth, detours))
+
+
+def compute_layers(kind: MetamoduleType, tables: Tables, seed: Seed, knowledge: Knowledge,
+                   depth: int, detours: bool) -> list[Approach]:
+    """:func:`approach_layers` computed for this seed (its layers memoised on their own keys)."""
     layers = [approach_states(kind, tables, seed, knowledge, detours)]
     while len(layers) < depth:
         layers.append(predecessors(kind, tables, layers[-1], knowledge, detours))

@@ -77,7 +77,14 @@ class Candidate:
 
 def candidates(kind: MetamoduleType, tables: Tables, state: State,
                knowledge: Knowledge) -> list[Candidate]:
-    """Steps whose free end reaches an available site and whose end cells are free to stand in."""
+    """Steps whose free end reaches an available site and whose end cells are free to stand in
+    (memoised in ``knowledge``; callers do not change the list)."""
+    return knowledge.cached(("candidates", kind, state),
+                            lambda: _candidates(kind, tables, state, knowledge))
+
+
+def _candidates(kind: MetamoduleType, tables: Tables, state: State,
+                knowledge: Knowledge) -> list[Candidate]:
     reach = tables.reach(kind)
     foot_cell = state.site.cell
     out = []
@@ -100,9 +107,16 @@ accepts, in its order of preference, and detours through waypoints only when the
 def realize(kind: MetamoduleType, tables: Tables, state: State, end: LatticeConfiguration,
             latch: Site | None, knowledge: Knowledge, detours: bool = True) -> Move | None:
     """The move ``state -> end`` along its first free direct order, else (``detours``) its
-    shortest free waypoint path (``orders.find_path``), or None when none is free."""
+    shortest free waypoint path (``orders.find_path``), or None when none is free (memoised in
+    ``knowledge``: a Move never changes)."""
     if end == state.config:
         return None
+    return knowledge.cached(("realize", kind, state, end, latch, detours),
+                            lambda: _realize(kind, tables, state, end, latch, knowledge, detours))
+
+
+def _realize(kind: MetamoduleType, tables: Tables, state: State, end: LatticeConfiguration,
+             latch: Site | None, knowledge: Knowledge, detours: bool) -> Move | None:
 
     def blocked(sub: SubMoveCloud) -> bool:
         return knowledge.cloud_blocked(state.foot, sub)
@@ -174,7 +188,13 @@ def fold(kind: MetamoduleType, tables: Tables, state: State, seed: Seed,
 def has_exit(kind: MetamoduleType, tables: Tables, state: State, knowledge: Knowledge,
              tries: int = 40, detours: bool = True) -> bool:
     """True when some step out of ``state`` is free (it is not a trap); direct steps only
-    unless ``detours``."""
+    unless ``detours`` (memoised in ``knowledge``)."""
+    return knowledge.cached(("exit", kind, state, tries, detours),
+                            lambda: _has_exit(kind, tables, state, knowledge, tries, detours))
+
+
+def _has_exit(kind: MetamoduleType, tables: Tables, state: State, knowledge: Knowledge,
+              tries: int, detours: bool) -> bool:
     for cand in candidates(kind, tables, state, knowledge)[:tries]:
         if realize(kind, tables, state, CONFIGURATIONS[cand.index], cand.site, knowledge,
                    detours) is not None:

@@ -16,12 +16,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from roombots.reconfig.agent.agent_options import Decision
+from roombots.reconfig.agent.agents import cells as config_cells
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS
 from roombots.reconfig.agent.messages import StatusMessage
 from roombots.reconfig.agent.reservation import Claim, Grant, Refuse, Release, Request, Reservation
 from roombots.reconfig.grid.cloud_cache import apply_halfcells
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
-from roombots.robot.metamodule import cells as config_cells
 
 if TYPE_CHECKING:
     from roombots.reconfig.run.simulation import Simulation, _Body
@@ -53,11 +53,12 @@ class ReserveLayer:
         return time_s / body.clock
 
     def in_range(self, body: _Body) -> list[_Body]:
-        """Unsettled metamodules whose foot is within message range of ``body``'s foot."""
-        foot = np.asarray(body.controller.state.site.cell, float)
-        return [o for o in self.sim.bodies if o is not body and not o.controller.settled
-                and float(np.linalg.norm(np.asarray(o.controller.state.site.cell, float) - foot))
-                <= MESSAGE_RANGE_CELLS]
+        """Unsettled metamodules whose foot is within message range of ``body``'s foot, in id
+        order (through the simulation's spatial index of feet, ``Simulation.live``)."""
+        ident = body.controller.ident
+        bodies = self.sim.bodies
+        return [bodies[i] for i in self.sim.live.within(body.controller.state.site.cell, MESSAGE_RANGE_CELLS)
+                if i != ident]
 
     def present(self, body: _Body) -> set[int]:
         """Ids in range (presence is sensed; their state is not)."""

@@ -28,11 +28,13 @@ import numpy as np
 from roombots.lattice.cells import Cell, manhattan
 from roombots.reconfig.agent.agent_options import AgentOptions, Decision
 from roombots.reconfig.agent.agents import Controller
+from roombots.reconfig.agent.agents import cells as config_cells
 from roombots.reconfig.agent.coordination import Coordination, ReserveOptions
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy
 from roombots.reconfig.agent.messages import SeedMessage, StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
+from roombots.reconfig.grid.spatial import BODY_REACH_CELLS, CellHash
 from roombots.reconfig.planning.planner import Tables
 from roombots.reconfig.planning.recipe import Recipe
 from roombots.reconfig.run.faults import Faults, blame, check_faults, run_extras
@@ -41,7 +43,6 @@ from roombots.reconfig.run.reserve_layer import ReserveLayer
 from roombots.reconfig.run.start import start_states, states_at
 from roombots.reconfig.run.trace import TraceWriter, state_fields
 from roombots.robot.metamodule import MetamoduleType
-from roombots.robot.metamodule import cells as config_cells
 from roombots.robot.shapes import classify
 
 
@@ -73,6 +74,9 @@ class RunConfig:
     only once every metamodule in range granted its cloud (``reserve_layer``)."""
     reserve: ReserveOptions = ReserveOptions()
     faults: Faults = Faults()
+    self_contact: bool = False
+    """True: no leg that passes more than 2 mm into its own metamodule (physics solids,
+    ``roombots.reconfig.grid.self_contact``); False: the clouds' self test only (as before)."""
 
 
 @dataclass
@@ -107,6 +111,10 @@ class Simulation:
         from roombots.reconfig.run.scheduler import EventQueue
 
         self.config = config
+        if config.self_contact:
+            from roombots.reconfig.grid.self_contact import with_self_contact
+
+            tables = Tables(with_self_contact(tables.clouds))
         self.tables = tables
         self.trace = trace or TraceWriter()
         self.rng = np.random.default_rng(config.seed)
@@ -132,10 +140,39 @@ class Simulation:
         ]
         check_faults(config.faults, len(self.bodies), config.coordination, config.reserve,
                      clock_spread=config.clock_spread, step_jitter_s=config.step_jitter_s)
+        self.live = CellHash()
+        """Foot cells of the metamodules not settled (who hears a local message)."""
+        self.feet = CellHash()
+        """Foot cells of every metamodule (whose body a starting transition may meet)."""
+        for b in self.bodies:
+            self.live.put(b.controller.ident, b.controller.state.site.cell)
+            self.feet.put(b.controller.ident, b.controller.state.site.cell)
+        self._active = [False] * len(self.bodies)
+        self.active_count = 0
+        """Metamodules not settled that still have a target (kept up to date by the seed messages,
+        the only events that change a target or settle a metamodule)."""
+        self._refresh_active(self.bodies)
         if config.coordination is Coordination.RESERVE:
             self.layer = ReserveLayer(self)
 
     # -- helpers ------------------------------------------------------------------------
+    def _refresh_active(self, bodies: list[_Body]) -> None:
+        """Recount ``bodies`` among the active metamodules (not settled, with a target)."""
+        for b in bodies:
+            c = b.controller
+            now = not c.settled and c.target() is not None
+            if now != self._active[c.ident]:
+                self._active[c.ident] = now
+                self.active_count += 1 if now else -1
+
+    def _seed_group(self, sender: int) -> list[_Body]:
+        """Who hears the seed messages of ``sender``: every metamodule."""
+        return self.bodies
+
+    def _seed_key(self, sender: int, seed: int) -> int:
+        """The run-wide number of ``sender``'s seed ``seed`` (the same number here)."""
+        return seed
+
     def _fields(self, body: _Body) -> dict[str, Any]:
         c = body.controller
         return state_fields(c.kind, c.state, c.foot_end)
@@ -144,9 +181,11 @@ class Simulation:
                         final: StatusMessage | None = None) -> None:
         msg = SeedMessage(sender=sender, time_s=time_s, seed=seed, status=status,  # type: ignore[arg-type]
                           final=final)
-        for b in self.bodies:
+        group = self._seed_group(sender)
+        for b in group:
             b.controller.receive(msg, time_s)
-        self.trace.write(time_s, sender, f"seed_{status}", seed=seed)
+        self._refresh_active(group)
+        self.trace.write(time_s, sender, f"seed_{status}", seed=self._seed_key(sender, seed))
         self.tracker.progress(time_s)
 
     def _broadcast_status(self, time_s: float, body: _Body, move: Move | None) -> None:
@@ -156,21 +195,18 @@ class Simulation:
                                                                  "rotation": msg.rotation})
             return
         msg = body.controller.status(time_s, move)
-        foot = np.asarray(msg.foot.cell, float)
-        for other in self.bodies:
-            oc = other.controller
-            if oc is body.controller or oc.settled:
-                continue
-            if float(np.linalg.norm(np.asarray(oc.state.site.cell, float) - foot)) <= MESSAGE_RANGE_CELLS:
-                oc.receive(msg, time_s)
+        for i in self.live.within(msg.foot.cell, MESSAGE_RANGE_CELLS):  # the not settled, in range
+            if i != msg.sender:
+                self.bodies[i].controller.receive(msg, time_s)
         self.trace.write(time_s, msg.sender, "status", foot={"cell": list(msg.foot.cell),
                                                              "rotation": msg.rotation})
 
     def _settle(self, time_s: float, body: _Body, seed: int) -> None:
         c = body.controller
         c.settled = True
-        self.filled.add(seed)
-        self.trace.write(time_s, c.ident, "settled", seed=seed, **self._fields(body))
+        self.live.remove(c.ident)
+        self.filled.add(self._seed_key(c.ident, seed))
+        self.trace.write(time_s, c.ident, "settled", seed=self._seed_key(c.ident, seed), **self._fields(body))
         self._broadcast_seed(time_s, c.ident, seed, "filled", final=c.status(time_s))
 
     def _fail(self, time_s: float, body: _Body) -> None:
@@ -207,7 +243,8 @@ class Simulation:
         move = decision.move
         assert move is not None
         end_cells = frozenset(config_cells(c.kind, move.end, move.foot))
-        hits = [o.controller.ident for o in self.bodies if o is not body and (
+        near = self.feet.within(c.state.site.cell, 2 * BODY_REACH_CELLS)  # the only ones it can meet
+        hits = [o.controller.ident for o in (self.bodies[i] for i in near) if o is not body and (
             not move.free_halfcells.isdisjoint(o.solid(self.tables))
             or not end_cells.isdisjoint(o.claimed_cells()))]
         duration = (move.joint_time_s + LATCH_TIME_S + UNLATCH_TIME_S) * body.clock
@@ -237,11 +274,14 @@ class Simulation:
             self.layer.finished(time_s, body)
         if move is not None and not aborted:
             c.completed(move)
+            self.feet.put(c.ident, c.state.site.cell)
+            if not c.settled:
+                self.live.put(c.ident, c.state.site.cell)
         self.trace.write(time_s, c.ident, "abort_end" if aborted else "move_end", **self._fields(body))
         target = c.target()
-        dist = manhattan(c.state.site.cell, self.seeds[target].foot.cell) if target is not None else 0
+        dist = manhattan(c.state.site.cell, c.seeds[target].foot.cell) if target is not None else 0
         self.tracker.moved(time_s, c.ident, target, dist)
-        if c.claimed is not None and c.fills(self.seeds[c.claimed]):
+        if c.claimed is not None and c.fills(c.seeds[c.claimed]):
             self._settle(time_s, body, c.claimed)
         elif not body.failed:
             self.queue.push(time_s + self.backoff.pop(c.ident, 0.0), c.ident, "tick")
@@ -279,8 +319,7 @@ class Simulation:
             self.layer.handle(ev.time_s, body, ev.kind, ev.data)
         if len(self.filled) == len(self.seeds):
             return False
-        active = sum(1 for b in self.bodies if not b.controller.settled
-                     and b.controller.target() is not None)
+        active = self.active_count
         if active == 0:
             self.reason = "no metamodule left to fill the remaining seeds"
             return False

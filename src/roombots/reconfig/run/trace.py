@@ -22,7 +22,7 @@ recipe's seeds), ``status``, ``pause``, ``wait``, ``abort`` (a collision: ``with
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import IO, Any
 
@@ -54,12 +54,15 @@ def state_fields(kind: MetamoduleType, state: State, foot_end: str) -> dict[str,
 
 
 class TraceWriter:
-    """Writes events as JSON lines (or nowhere, when no path is given); also keeps them."""
+    """Writes events as JSON lines (or nowhere, when no path is given); also keeps them, and
+    hands each record to ``listener`` when one is given (progress: it must not change it)."""
 
-    def __init__(self, path: Path | None = None, keep: bool = False) -> None:
+    def __init__(self, path: Path | None = None, keep: bool = False, *,
+                 listener: Callable[[dict[str, Any]], None] | None = None) -> None:
         self._file: IO[str] | None = path.open("w") if path is not None else None
         self.events: list[dict[str, Any]] = []
         self.keep = keep
+        self.listener = listener
 
     def write(self, time_s: float, ident: int | None, event: str, **fields: Any) -> None:
         """Record one event."""
@@ -68,6 +71,8 @@ class TraceWriter:
             self.events.append(record)
         if self._file is not None:
             self._file.write(json.dumps(record, separators=(",", ":")) + "\n")
+        if self.listener is not None:
+            self.listener(record)
 
     def close(self) -> None:
         """Close the file."""
