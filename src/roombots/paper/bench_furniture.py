@@ -24,6 +24,8 @@ from roombots.lattice.cells import Cell
 from roombots.reconfig.planning.planner import Tables
 from roombots.robot.metamodule import MetamoduleType
 
+__all__ = ["bench_sizes", "stage", "bench", "STAGES"]
+
 STAGES: dict[int, int] = {4: 1, 8: 2, 16: 4, 32: 8, 64: 16}
 """Metamodules -> stools side by side."""
 

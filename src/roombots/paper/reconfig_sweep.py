@@ -24,6 +24,9 @@ from roombots.reconfig.planning.recipe import Recipe
 from roombots.reconfig.run.faults import Faults, check_faults
 from roombots.robot.metamodule import MetamoduleType
 
+__all__ = ["SweepRun", "plan_sweep", "run_one", "run_sweep", "without_timing", "summary", "sweep_markdown",
+           "parse_ints", "LAYOUTS", "TIMING_FIELDS"]
+
 LAYOUTS = ("product", "cycle")
 TIMING_FIELDS = ("wall_s",)
 """Fields of a run record that depend on the machine, not on the run (left out when two

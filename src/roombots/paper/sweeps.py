@@ -25,6 +25,8 @@ from typing import Any, TypeVar
 from roombots.errors import RoombotsError
 from roombots.reconfig.planning.planner import Tables
 
+__all__ = ["tables_for", "check_address", "connect", "map_runs", "CONNECT_TIMEOUT_S"]
+
 CONNECT_TIMEOUT_S = 10.0
 """How long to wait for the scheduler before giving up, s (as the gait executor)."""
 

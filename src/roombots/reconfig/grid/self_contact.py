@@ -48,6 +48,11 @@ from roombots.robot import solid
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType, dock_offset
 from roombots.robot.module import JOINTS
 
+__all__ = ["geometry_hash", "table_path", "SelfContactTable", "save_table", "read_table",
+           "self_contact_table", "SweepModel", "build_depths", "SelfContactClouds", "with_self_contact",
+           "main", "FORMAT_VERSION", "SWEEP_STEP_RAD", "DEPTH_UNIT_M", "PACKAGED_DIR", "LEG_ORDER",
+           "LEG_INDEX"]
+
 FORMAT_VERSION = 1
 SWEEP_STEP_RAD = math.radians(1.0)
 """Largest joint angle between two collision checks of a sweep, rad (the audit's step)."""

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING, Any
 from roombots.errors import RoombotsError
 from roombots.reconfig.agent.coordination import Coordination, ReserveOptions
 
+__all__ = ["Faults", "check_faults", "run_extras", "blame", "parse_faults"]
+
 if TYPE_CHECKING:
     from roombots.reconfig.run.reserve_layer import ReserveLayer
 
