@@ -33,7 +33,7 @@ def test_the_papers_cube_from_its_cells(kind: MetamoduleType, tables: Tables) ->
     _check_plan("cube", kind, tables)
 
 
-@pytest.mark.parametrize("kind", [MetamoduleType.SRZ, MetamoduleType.PAR])
+@pytest.mark.parametrize("kind", [pytest.param(MetamoduleType.SRZ, marks=pytest.mark.slow), MetamoduleType.PAR])
 def test_the_papers_chair_from_its_cells(kind: MetamoduleType, tables: Tables) -> None:
     text = _check_plan("chair", kind, tables)
     assert text == plan(load_goal("chair"), kind, tables).text  # deterministic
