@@ -28,7 +28,8 @@ def _lattice_trace(kind: str, strategy: str, folder: Path) -> Path:
     trace = folder / "cube.jsonl"
     run_reconfiguration(ReconfigRunOptions(recipe="cube", kind=parse_kind(kind), strategy=parse_strategy(strategy),
                                            seed=0, metamodules=None, initial=1, check=True, coordination=mode,
-                                           faults=faults, drift=0.1), cache_dir=None, trace=trace, log=print)
+                                           faults=faults, drift=0.1, self_contact=True),
+                        cache_dir=None, trace=trace, log=print)  # as `reconfig run` (reserve: check on)
     return trace
 
 

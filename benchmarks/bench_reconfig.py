@@ -10,7 +10,7 @@ import argparse
 import json
 
 from roombots.paper.bench_reconfig import DEFAULT_SIZES, check_counts, measure_in_child, parse_counts, summary
-from roombots.reconfig.agent.coordination import Coordination
+from roombots.reconfig.run.policy import RunPolicy
 
 
 def main() -> None:
@@ -18,7 +18,7 @@ def main() -> None:
     parser.add_argument("--sizes", default=",".join(str(n) for n in DEFAULT_SIZES))
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    rows = [measure_in_child(n, coordination=Coordination.RESERVE, cache_dir=None)
+    rows = [measure_in_child(n, policy=RunPolicy(), cache_dir=None)
             for n in check_counts(parse_counts(args.sizes))]
     doc = {"benchmark": "reconfig", "rows": rows, "summary": summary(rows)}
     if args.json:

@@ -2,13 +2,15 @@
 ``roombots furniture build NAME --type T --seed S --json`` builds it.
 
     python benchmarks/sweep_furniture.py [--pieces cube,chair] [--types SRZ,PAR] [--seeds 0,1,2]
-        [--strategy slope] [--coordination reserve] [--cache DIR] [--recipes] [--json]
+        [--strategy slope] [--coordination reserve] [--self-contact check|ignore] [--cache DIR]
+        [--recipes] [--json]
 
 A plan is deterministic for its goal and type, so each (piece, type) is planned once and
 assembled for every seed (``furniture.build.assemble``, the run of ``furniture build``). Every
 result is cached as one JSON file in ``--cache`` (default ``out/furniture-sweep``, git-ignored) the
-moment it is known, keyed by piece, type, seed, strategy and coordination, with a fingerprint of
-the plan (seeding order, shapes, foot sites): a rerun reuses a result only while the planner
+moment it is known, keyed by piece, type, seed, strategy, coordination and self-contact (``check``
+by default with ``reserve``, as ``furniture build``: in the plan and the run), with a fingerprint of
+the plan's recipe (seeding order, shapes, foot sites, world, start row): a rerun reuses a result only while the planner
 still gives the same plan, so a stopped sweep loses nothing and a changed planner is re-measured.
 A refused plan (``RoombotsError``: the one-line refusal) is recorded as the row's outcome.
 
@@ -45,15 +47,20 @@ RECIPES = {"cube": "cube", "chair": "chair-8"}
 TYPES = ("SRZ", "SRS", "PER", "PAR")
 
 
+def mode_stem(args: argparse.Namespace) -> str:
+    """The cache-name part of the run options: strategy, coordination, self-contact."""
+    return f"{args.strategy}-{args.coordination}" + ("-sc" if args.check else "")
+
+
 def log(text: str) -> None:
     """One progress line on stderr."""
     print(f"[{time.strftime('%H:%M:%S')}] {text}", file=sys.stderr, flush=True)
 
 
 def fingerprint(planned: Any) -> str:
-    """Hash of a plan's seeding order: shape, foot cell and normal, cells of each seed."""
-    doc = [[s["shape"], s["foot"], s["cells"]] for s in planned.to_json(None)["seeds"]]
-    return hashlib.sha1(json.dumps(doc).encode()).hexdigest()[:12]
+    """Hash of a plan's recipe: the seeding order (shape, foot site, cells of each seed), the
+    world and the start row."""
+    return hashlib.sha1(planned.text.encode()).hexdigest()[:12]
 
 
 def cached(path: Path, key: str | None) -> dict[str, Any] | None:
@@ -82,11 +89,11 @@ def sweep_piece(name: str, type_name: str, seeds: list[int], args: argparse.Name
     from roombots.robot.metamodule import MetamoduleType
 
     kind, mode = MetamoduleType.parse(type_name), parse_coordination(args.coordination)
-    stem = f"{name}-{type_name}-{args.strategy}-{args.coordination}"
+    stem = f"{name}-{type_name}-{mode_stem(args)}"
     paths = {s: args.cache / f"{stem}-s{s}.json" for s in seeds}
     if args.report:
         return [r for s in seeds if (r := cached(paths[s], None)) is not None]
-    goal, opts = load_goal(name), PlanOptions()
+    goal, opts = load_goal(name), PlanOptions(self_contact=args.check)
     t0 = time.process_time()
     try:
         precheck(goal, kind, opts)
@@ -94,7 +101,8 @@ def sweep_piece(name: str, type_name: str, seeds: list[int], args: argparse.Name
     except RoombotsError as exc:
         log(f"{name} {type_name}: refused: {exc}")
         rows = [{"goal": name, "type": type_name, "seed": s, "strategy": args.strategy,
-                 "coordination": args.coordination, "success": False, "refused": str(exc), "plan": None}
+                 "coordination": args.coordination, "self_contact": args.check, "success": False,
+                 "refused": str(exc), "plan": None}
                 for s in seeds]
         for s, refused in zip(seeds, rows, strict=True):
             store(paths[s], refused)
@@ -107,7 +115,7 @@ def sweep_piece(name: str, type_name: str, seeds: list[int], args: argparse.Name
         if row is None:
             t1 = time.process_time()
             result = assemble(planned, tables, BuildOptions(seed=s, strategy=Strategy(args.strategy),
-                                                            coordination=mode))
+                                                            coordination=mode, self_contact=args.check))
             row = {**result.to_json(), "coordination": args.coordination, "plan": key, "refused": None,
                    "cpu_s": round(time.process_time() - t1, 1)}
             store(paths[s], row)
@@ -130,16 +138,16 @@ def sweep_recipe(name: str, type_name: str, seeds: list[int], args: argparse.Nam
     recipe = load_recipe(RECIPES[name])
     rows = []
     for s in seeds:
-        path = args.cache / f"recipe-{RECIPES[name]}-{type_name}-{args.strategy}-{args.coordination}-s{s}.json"
+        path = args.cache / f"recipe-{RECIPES[name]}-{type_name}-{mode_stem(args)}-s{s}.json"
         row = cached(path, None)
         if row is None and args.report:
             continue
         if row is None:
             t1 = time.process_time()
             result = run(RunConfig(recipe=recipe, kind=kind, strategy=Strategy(args.strategy), seed=s,
-                                   coordination=mode), tables)
+                                   coordination=mode, self_contact=args.check), tables)
             row = {"recipe": RECIPES[name], "goal": name, "type": type_name, "seed": s, "strategy": args.strategy,
-                   "coordination": args.coordination, **result.to_json(),
+                   "coordination": args.coordination, "self_contact": args.check, **result.to_json(),
                    "cpu_s": round(time.process_time() - t1, 1)}
             store(path, row)
         log(f"recipe {RECIPES[name]} {type_name} seed {s}: success {row['success']}, {row['moves']} moves")
@@ -160,7 +168,7 @@ def sweep_reshape(source: str, target: str, type_name: str, seeds: list[int], ar
     scratch = {r["seed"]: r for r in sweep_piece(target, type_name, seeds, args, tables)}
     rows = []
     for s in seeds:
-        path = args.cache / f"reshape-{source}-{target}-{type_name}-{args.strategy}-{args.coordination}-s{s}.json"
+        path = args.cache / f"reshape-{source}-{target}-{type_name}-{mode_stem(args)}-s{s}.json"
         row = cached(path, None)
         if row is None and args.report:
             continue
@@ -169,8 +177,8 @@ def sweep_reshape(source: str, target: str, type_name: str, seeds: list[int], ar
             try:
                 result = reshape(load_goal(source), load_goal(target), kind, tables,
                                  ReshapeOptions(seed=s, strategy=Strategy(args.strategy), scratch=False,
-                                                coordination=mode))
-                row = {**result.to_json(), "refused": None}
+                                                coordination=mode, self_contact=args.check))
+                row = {**result.to_json(), "self_contact": args.check, "refused": None}
             except RoombotsError as exc:
                 row = {"from": source, "to": target, "type": type_name, "seed": s, "success": False,
                        "refused": str(exc)}
@@ -258,12 +266,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seeds", default="0,1,2")
     p.add_argument("--strategy", default="slope", choices=["greedy", "slope", "step"])
     p.add_argument("--coordination", default="reserve", choices=["none", "reserve"])
+    p.add_argument("--self-contact", default=None, choices=["check", "ignore"],
+                   help="Legs passing >2 mm into their own metamodule: check (default with reserve) or ignore.")
     p.add_argument("--cache", type=Path, default=Path("out/furniture-sweep"))
     p.add_argument("--recipes", action="store_true", help="Also run the hand-written cube and chair-8.")
     p.add_argument("--reshapes", action="store_true", help="Reshape chair -> table, stool -> bench instead.")
     p.add_argument("--report", action="store_true", help="Only print what the cache holds (no planning, no runs).")
     p.add_argument("--json", action="store_true", help="Print one JSON document.")
     args = p.parse_args(argv)
+    args.check = args.coordination == "reserve" if args.self_contact is None else args.self_contact == "check"
     pieces = [v for v in args.pieces.split(",") if v]
     types = [v.upper() for v in args.types.split(",") if v]
     bad = [v for v in pieces if v not in library_names()] + [v for v in types if v not in TYPES]

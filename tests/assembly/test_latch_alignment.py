@@ -51,13 +51,15 @@ def test_alignment_is_four_way_symmetric_and_measures_the_offset() -> None:
 
 
 def test_a_misaligned_latch_is_refused_and_recorded() -> None:
-    # A/M0 (the foot's joint) reads 2 deg off: the head, 0.3 m away, ends about 10 mm from its plate.
-    result = _executor(encoder_offsets_rad=((0, 0, math.radians(2.0)),)).run()
+    # B/M2 (the head's own joint) reads 8 deg off: the head's face ends about 8 mm and 8 deg off
+    # its plate. (An offset on the foot's joint A/M0 presses the head into the floor one way, where
+    # the rigid foot latch makes a joint stall, and leaves it only ~6 mm off the other way.)
+    result = _executor(encoder_offsets_rad=((0, 5, math.radians(8.0)),)).run()
     [move] = result.moves
     assert not move.success and "refused" in move.reason
     [event] = move.latch_events
     assert event.event == "refused" and event.connector == "X1"
-    assert event.position_error_m > acm.POSITION_TOLERANCE_M
+    assert event.position_error_m > acm.POSITION_TOLERANCE_M and event.angle_error_rad > acm.ANGLE_TOLERANCE_RAD
     assert result.to_json()["latch_failures"] == 1
     assert result.latched == [True]  # the foot never let go
     assert not result.success

@@ -41,3 +41,14 @@ def test_bad_trace_is_one_line_exit_2(tmp_path: Path) -> None:
         assert out.returncode == 2
         assert len(out.stderr.strip().splitlines()) == 1 and "trace" in out.stderr
         assert out.stdout == ""
+
+
+def test_bad_load_and_video_flags_are_one_line_exit_2(tmp_path: Path) -> None:
+    trace = _trace(tmp_path)
+    for flag, value in (("--load", "-700"), ("--load", "nan"), ("--fps", "0"), ("--video-width", "10")):
+        extra = ["--video", str(tmp_path / "v.mp4")] if flag != "--load" else []
+        out = subprocess.run([*MAIN, "reconfig", "replay", str(trace), "--physics", flag, value, *extra],
+                             capture_output=True, text=True)
+        assert out.returncode == 2, (flag, value, out.stderr)
+        assert len(out.stderr.strip().splitlines()) == 1 and flag in out.stderr
+        assert out.stdout == ""

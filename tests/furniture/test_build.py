@@ -23,9 +23,7 @@ def test_the_side_table_assembles_from_the_floor(tables: Tables) -> None:
     assert doc["collisions"] == 0
 
 
-@pytest.mark.xfail(strict=True, reason="open (docs/furniture.md, Reshape): since the chair's plan changed "
-                   "(strong arrivals) only 1 placement stays and the come phase dead-locks on seed 0, "
-                   "with reserve and with none")
+@pytest.mark.slow  # about 2 minutes of CPU time (two plans, the leaving and the distributed phase)
 def test_chair_becomes_table_without_coming_down(tables: Tables) -> None:
     result = reshape(load_goal("chair"), load_goal("table"), MetamoduleType.SRZ, tables,
                      ReshapeOptions(seed=0, scratch=False))
@@ -41,6 +39,8 @@ def test_chair_becomes_table_without_coming_down(tables: Tables) -> None:
                 assert other.index in gone
         gone.add(piece.index)
     assert result.success and set(result.final_cells) == table
+    assert len(p.stays) >= 2  # the subsets of stays: more than "all, all but one, none"
+    assert result.result.collisions == 0
     assert len(result.leave_moves) >= 2 * len(p.leaving)
     assert result.to_json()["leave_moves"] == len(result.leave_moves)
 

@@ -101,9 +101,9 @@ def test_free_legs_equal_the_knowledge_mask(tables: Tables) -> None:
 
 
 def test_counting_ways_in_keeps_the_first_witness(tables: Tables) -> None:
-    """``reach(count=k)`` (the planner's "strong arrivals") returns the witness ``count=1`` finds,
-    with ``min(k, n)`` arrivals of its kind, n the number there are (so the counts are monotone and
-    saturate at one value); a floor witness only counts floor arrivals."""
+    """``reach(count=k)`` (the planner's "ways in") returns the witness ``count=1`` finds, with
+    ``min(k, n)`` ways in of its kind, n the number there are (so the counts are monotone and
+    saturate at one value); a floor witness only counts floor states."""
     kind = MetamoduleType.SRZ
     seen = 0
     for piece, built in _planned(tables, kind, CUBE) + _cases(kind, CUBE, 4, 3):

@@ -55,6 +55,10 @@ def test_bad_options_and_files(tmp_path: Path) -> None:
         run = _cli("furniture", *command, "--type", "SRZ", "--coordination", "fast", "--json")
         assert run.returncode == 2 and run.stdout == ""
         assert len(run.stderr.strip().splitlines()) == 1 and "--coordination" in run.stderr
+    for command in (["plan", "cube"], ["build", "cube"], ["reshape", "chair", "table"]):
+        run = _cli("furniture", *command, "--type", "SRZ", "--self-contact", "maybe", "--json")
+        assert run.returncode == 2 and run.stdout == ""
+        assert len(run.stderr.strip().splitlines()) == 1 and "--self-contact" in run.stderr
 
 
 def test_plan_writes_a_recipe_that_reconfig_accepts(tmp_path: Path) -> None:

@@ -29,10 +29,10 @@ from roombots.paper.reconfig_sweep import (
 )
 from roombots.paper.sweeps import connect
 from roombots.paper.table1 import Table1Task, experiments, run_task
-from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.planning.recipe import load_recipe
 from roombots.reconfig.run.faults import Faults
+from roombots.reconfig.run.policy import RunPolicy
 from roombots.robot.metamodule import MetamoduleType
 
 SMALL_FILE = Path(__file__).parents[1] / "reconfig" / "small.yaml"
@@ -52,7 +52,7 @@ def small_runs(**kw: Any) -> list[SweepRun]:
 
 
 def test_cluster_matches_local(cluster: LocalCluster) -> None:
-    runs = small_runs(faults=Faults(message_loss=0.1))
+    runs = small_runs(policy=RunPolicy(faults=Faults(message_loss=0.1)))
     here = run_sweep(runs)
     there = run_sweep(runs, scheduler=cluster.scheduler_address)
     assert without_timing(there) == without_timing(here)
@@ -65,7 +65,7 @@ def test_table1_task_on_cluster_matches_local(cluster: LocalCluster) -> None:
     from roombots.paper.sweeps import map_runs
 
     index = next(i for i, e in enumerate(experiments()) if e.kind is SRZ and e.strategy is Strategy.GREEDY)
-    task = Table1Task(index=index, coordination=Coordination.RESERVE)
+    task = Table1Task(index=index, policy=RunPolicy())
     here = without_timing([run_task(task)])
     assert without_timing(map_runs(run_task, [task], scheduler=cluster.scheduler_address)) == here
     assert here[0]["type"] == "SRZ" and here[0]["initial"] == 1
@@ -96,7 +96,8 @@ def test_killed_worker_loses_no_run(cluster: LocalCluster) -> None:
 def test_sweep_with_a_failed_metamodule_names_it() -> None:
     """Each run of the sweep stops metamodule 1 at 5 s; its neighbour never gets its grant, and
     the run ends as a dead-lock whose reason names it (what the others saw, and the truth)."""
-    runs = plan_sweep(SMALL, [SRZ], [Strategy.SLOPE], [2], faults=Faults(fail_metamodule=1, fail_at_s=5.0))
+    failing = RunPolicy(faults=Faults(fail_metamodule=1, fail_at_s=5.0))
+    runs = plan_sweep(SMALL, [SRZ], [Strategy.SLOPE], [2], policy=failing)
     (record,) = run_sweep(runs)
     assert not record["success"] and record["collisions"] == 0
     assert "no answer from metamodule 1" in record["reason"] and "metamodule 1 failed" in record["reason"]
@@ -116,7 +117,7 @@ def test_plan_refuses_bad_options() -> None:
     with pytest.raises(RoombotsError, match="--types"):
         plan_sweep(SMALL, [MetamoduleType.PAR], [Strategy.SLOPE], [0])  # small.yaml has no PAR
     with pytest.raises(RoombotsError, match="--fail-metamodule"):
-        plan_sweep(SMALL, [SRZ], [Strategy.SLOPE], [0], faults=Faults(fail_metamodule=2))
+        plan_sweep(SMALL, [SRZ], [Strategy.SLOPE], [0], policy=RunPolicy(faults=Faults(fail_metamodule=2)))
     with pytest.raises(RoombotsError, match="--initial"):
         plan_sweep(SMALL, [SRZ], [Strategy.SLOPE], [0], [4])
     with pytest.raises(RoombotsError, match="--layout"):
@@ -160,6 +161,8 @@ def test_cli_sweep_on_cluster_matches_local(cluster: LocalCluster) -> None:
     ["reproduce", "table1", "--fail-metamodule", "1"],
     ["reproduce", "table1", "--drift", "0.3"],
     ["reconfig", "sweep", "--scheduler", "nonsense://x:1"],
+    ["reproduce", "table1", "--scheduler", "tcp://127.0.0.1:9"],  # nothing listens: one line, no progress
+    ["reconfig", "sweep", "--scheduler", "tcp://127.0.0.1:9"],
     ["reconfig", "sweep", "--seeds", "5-2"],
     ["reconfig", "sweep", "--types", "XYZ"],
     ["reconfig", "sweep", "--recipe", "cube", "--fail-metamodule", "7", "--fail-at", "3"],

@@ -152,4 +152,4 @@ def _cli(*args: str) -> subprocess.CompletedProcess[str]:
 def test_cli_rejects_a_bad_flag() -> None:
     res = _cli("reconfig", "run", "--recipe", "cube", "--type", "SRZ", "--self-contact", "maybe")
     assert res.returncode == 2
-    assert res.stderr.strip().splitlines()[-1].startswith("--self-contact:")
+    assert res.stderr.strip().splitlines()[-1].startswith("error: --self-contact:")

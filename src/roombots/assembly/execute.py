@@ -29,6 +29,7 @@ from roombots.assembly.control import (
     gravity_torque,
 )
 from roombots.assembly.frames import END_BODY, LatticeState, point_m
+from roombots.assembly.load import hold_load
 from roombots.assembly.plan import ExecutionPlan, PlannedMove
 from roombots.assembly.report import ExecutionResult, HoldRecord, LatchEvent, MoveRecord
 from roombots.assembly.world import WORLD, build_world
@@ -58,6 +59,10 @@ class ExecutionOptions:
     physics: PhysicsOptions = field(default_factory=PhysicsOptions)
     hold_s: float = 0.0
     """After the last move, let the piece stand this long under gravity (s); 0: no hold."""
+    load_n: float = 0.0
+    """After the hold, spread this load (N) on the seat cells of the finished piece; 0: none."""
+    load_s: float = 5.0
+    """Hold the load this long after its ramp (s)."""
     frame_period_s: float | None = None
     """Call ``on_frame`` every this many simulated seconds (video)."""
     added_mass_kg: tuple[tuple[int, str, float], ...] = ()
@@ -312,13 +317,16 @@ class Executor:
             if slot is not None and slot[1] not in records:
                 slot[1].success, slot[1].reason = False, f"not finished after {self.time_s:.0f} s"
                 records.append(slot[1])
-        hold = self._hold(on_frame, next_frame) if self.opt.hold_s > 0 else None
         finals = plan.final_states()
+        cell_errors = [self.cell_error(i, finals[i]) for i in range(n)]  # assembled: before hold and load
+        hold = self._hold(on_frame, next_frame) if self.opt.hold_s > 0 else None
+        load = hold_load(self, self.opt.load_n, self.opt.load_s) if self.opt.load_n > 0 else None
         return ExecutionResult(source=plan.source, moves=records, collisions=list(self.monitor.collisions),
                                peak_penetration_m=self.monitor.peak_depth_m,
-                               cell_errors_m=[self.cell_error(i, finals[i]) for i in range(n)],
+                               cell_errors_m=cell_errors,
                                latched=[bool(self.latched[i]) for i in range(n)], simulated_s=self.time_s,
-                               wall_s=time.perf_counter() - wall0, lattice_success=plan.lattice_success, hold=hold,
+                               wall_s=time.perf_counter() - wall0, lattice_success=plan.lattice_success,
+                               hold=hold, load=load,
                                peak_torque_nm={"outer": float(self.global_peak[:, OUTER].max()),
                                                "centre": float(self.global_peak[:, ~OUTER].max())})
 

@@ -73,14 +73,16 @@ def physical_legs(start: LatticeState, legs: list[list[int]]) -> tuple[tuple[int
     return tuple((int(j) if start.foot_end == "A" else 5 - int(j), int(d)) for j, d in legs)
 
 
-def plan_of_events(events: list[dict[str, Any]], source: str = "<trace>") -> ExecutionPlan:
-    """Parse trace events; a :class:`RoombotsError` naming the line when they are not a trace."""
+def plan_of_events(events: list[dict[str, Any]], source: str = "<trace>", world: World | None = None) -> ExecutionPlan:
+    """Parse trace events; a :class:`RoombotsError` naming the line when they are not a trace.
+    ``world``: the run's world when its ``run_start`` names no shipped recipe (a furniture
+    build names its goal; the caller resolves it), else the recipe's."""
     start = next((e for e in events if e.get("event") == "run_start"), None)
     if start is None:
         raise RoombotsError(f"trace {source}: no run_start event")
     try:
         kind = MetamoduleType.parse(str(start["type"]))
-        world = load_recipe(str(start["recipe"])).world
+        world = world if world is not None else load_recipe(str(start["recipe"])).world
     except (KeyError, ValueError) as exc:
         raise RoombotsError(f"trace {source}: run_start: {exc}") from None
     placed: dict[int, LatticeState] = {}
@@ -117,12 +119,12 @@ def plan_of_events(events: list[dict[str, Any]], source: str = "<trace>") -> Exe
                          lattice_success=lattice_success, source=source)
 
 
-def plan_of_trace(path: Path) -> ExecutionPlan:
-    """Read a trace file (JSON lines) and parse it."""
+def plan_of_trace(path: Path, world: World | None = None) -> ExecutionPlan:
+    """Read a trace file (JSON lines) and parse it (``world``: as for :func:`plan_of_events`)."""
     try:
         events = list(read_trace(path))
     except OSError as exc:
         raise RoombotsError(f"trace {path}: {exc.strerror or exc}") from None
     except ValueError as exc:
         raise RoombotsError(f"trace {path}: not JSON lines ({exc})") from None
-    return plan_of_events(events, str(path))
+    return plan_of_events(events, str(path), world)

@@ -71,6 +71,39 @@ class HoldRecord:
 
 
 @dataclass(kw_only=True)
+class LoadRecord:
+    """The finished piece under a load spread on its seat cells (``assembly.load``)."""
+
+    total_n: float
+    """The load (N), spread equally on ``seat_cells``."""
+    seat_cells: list[tuple[int, int, int]]
+    duration_s: float
+    """How long it was held at full load, after the ramp (s)."""
+    max_deflection_m: float
+    """Largest cube-centre displacement from where it stood when the load started (m)."""
+    final_deflection_m: float
+    """The same at the end of the load (m)."""
+    max_latch_force_n: float
+    """Largest force a closed latch transmitted (N)."""
+    max_latch_moment_nm: float
+    """Largest moment a closed latch transmitted (Nm)."""
+    max_torque_nm: dict[str, float]
+    """Largest |servo torque| under the load, outer and centre joints (Nm)."""
+    joints_at_limit: list[str]
+    """Joints (``m<i>:<joint>``) whose servo reached 98 % of its torque limit under the load."""
+    torque_limit_nm: dict[str, float]
+    """The hardware's limits, outer and centre joints (Nm)."""
+
+    def to_json(self) -> dict[str, Any]:
+        """JSON form (SI units)."""
+        return {"total_n": self.total_n, "seat_cells": [list(c) for c in self.seat_cells],
+                "duration_s": self.duration_s, "max_deflection_m": self.max_deflection_m,
+                "final_deflection_m": self.final_deflection_m, "max_latch_force_n": self.max_latch_force_n,
+                "max_latch_moment_nm": self.max_latch_moment_nm, "max_torque_nm": dict(self.max_torque_nm),
+                "torque_limit_nm": dict(self.torque_limit_nm), "joints_at_limit": list(self.joints_at_limit)}
+
+
+@dataclass(kw_only=True)
 class ExecutionResult:
     """The whole physical execution of a trace."""
 
@@ -88,6 +121,7 @@ class ExecutionResult:
     peak_torque_nm: dict[str, float]
     """Largest |servo torque| over the whole run, holding included (Nm): outer, centre."""
     hold: HoldRecord | None = None
+    load: LoadRecord | None = None
 
     @property
     def failed(self) -> list[MoveRecord]:
@@ -125,6 +159,8 @@ class ExecutionResult:
         }
         if self.hold is not None:
             doc["hold"] = {"duration_s": self.hold.duration_s, "max_displacement_m": self.hold.max_displacement_m}
+        if self.load is not None:
+            doc["load"] = self.load.to_json()
         if details:
             doc["move_records"] = [m.to_json() for m in self.moves]
         return doc

@@ -28,8 +28,11 @@ CLEARANCE_M = 0.0005
 """Walls and obstacles keep the hemisphere solid's clearance from their cell faces (m)."""
 PLATE_HALF_M = (0.04, 0.04, 0.0005)
 """Half-sizes of a drawn connector plate (m): visual only, no contact."""
-LATCH_SOLREF = (0.01, 1.0)
-"""Weld stiffness of a closed latch: time constant (s) and damping ratio (MuJoCo ``solref``)."""
+LATCH_SOLREF = (0.004, 1.0)
+"""Weld stiffness of a closed latch: time constant (s) and damping ratio (MuJoCo ``solref``).
+0.004 s is twice the 2 ms timestep, the stiffest MuJoCo keeps stable: a mechanical latch is a
+rigid lock, and a softer weld (0.01 s) bent 0.4-0.5 deg under a standing metamodule, which
+accumulated along metamodules latched on metamodules to 5-7 mm at the top (docs/assembly.md)."""
 MAX_PLATES = 4000
 """More floor ports than this: plates are drawn only where the trace latches."""
 WORLD = "world"

@@ -22,6 +22,9 @@ CacheDir = Annotated[Path | None, typer.Option("--cache-dir", help="Cloud cache 
                                                "(default $ROOMBOTS_CACHE_DIR or ~/.cache/roombots).")]
 Budget = Annotated[int | None, typer.Option("--budget", help="Search budget: structures expanded "
                                             "(default 4000; reachability tests: 5 x this).")]
+SelfContact = Annotated[str | None, typer.Option(
+    "--self-contact", help="check (no leg passing >2 mm into its own metamodule, in the plan and the "
+    "run; default with reserve) or ignore (default with none), as for reconfig run.")]
 GoalArg = Annotated[str, typer.Argument(help="Library piece (see `furniture list`) or goal file.")]
 
 
@@ -47,6 +50,15 @@ def _coordination(name: str) -> Any:
     from roombots.reconfig.agent.coordination import parse_coordination
 
     return parse_coordination(name)
+
+
+def _self_contact(flag: str | None) -> bool | None:
+    """``--self-contact``: check -> True, ignore -> False, unset -> None (on with reserve)."""
+    if flag is None:
+        return None
+    if flag not in ("check", "ignore"):
+        raise RoombotsError(f"--self-contact: expected check or ignore, got {flag!r}")
+    return flag == "check"
 
 
 def _plan_options(budget: int | None, metamodules: int | None = None) -> Any:
@@ -85,12 +97,16 @@ def list_cmd(as_json: Json = False) -> None:
 @furniture_app.command("plan")
 def plan_cmd(goal: GoalArg, kind: Kind,
              out: Annotated[Path | None, typer.Option("-o", "--out", help="Write the recipe YAML here.")] = None,
-             budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
+             budget: Budget = None, self_contact: SelfContact = None, as_json: Json = False,
+             cache_dir: CacheDir = None) -> None:
     """Plan a goal for a type: a seeding recipe, or one line saying why not."""
+    from dataclasses import replace
+
     from roombots.furniture.library import load_goal
     from roombots.furniture.plan import plan, precheck
 
-    t, opts = _kind(kind), _plan_options(budget)
+    check = _self_contact(self_contact)  # unset: check, as `reconfig run` (reserve) runs the recipe
+    t, opts = _kind(kind), replace(_plan_options(budget), self_contact=check is not False)
     if out is not None:
         check_output(out, flag="--out", suffixes=(".yaml", ".yml"))
     g = load_goal(goal)
@@ -116,6 +132,7 @@ def build_cmd(goal: GoalArg, kind: Kind,
                                                           "of every metamodule in range) or none (the "
                                                           "paper's free-running controllers).")] = "reserve",
               trace: Annotated[Path | None, typer.Option(help="Write the JSON-lines trace here.")] = None,
+              self_contact: SelfContact = None,
               budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
     """Plan a goal, lay the metamodules out on the floor and assemble it."""
     from roombots.furniture.build import BuildOptions, build
@@ -123,6 +140,7 @@ def build_cmd(goal: GoalArg, kind: Kind,
     from roombots.furniture.plan import precheck
 
     t, strat, mode = _kind(kind), _strategy(strategy), _coordination(coordination)
+    check = _self_contact(self_contact)
     check_seed(seed)
     if trace is not None:
         check_output(trace, flag="--trace", suffixes=(".jsonl",))
@@ -130,7 +148,8 @@ def build_cmd(goal: GoalArg, kind: Kind,
     g = load_goal(goal)
     precheck(g, t, opts)
     result = build(g, t, _tables(cache_dir), BuildOptions(seed=seed, strategy=strat, metamodules=metamodules,
-                                                          trace=trace, coordination=mode), opts)
+                                                          trace=trace, coordination=mode,
+                                                          self_contact=check), opts)
     doc = result.to_json()
     emit(doc, f"{g.name} {t.name} {strat.value} seed {seed}: {result.outcome}; {doc['moves']} moves, "
               f"{doc['collisions']} collisions, {doc['simulated_s']:.0f} s simulated", as_json=as_json)
@@ -143,19 +162,22 @@ def reshape_cmd(source: Annotated[str, typer.Argument(metavar="FROM", help="The 
                 strategy: Annotated[str, typer.Option(help="Force-field strategy: greedy, slope, step.")] = "slope",
                 scratch: Annotated[bool, typer.Option(help="Also build TO from scratch, to compare.")] = True,
                 coordination: Annotated[str, typer.Option(help="reserve or none (as for build).")] = "reserve",
-                budget: Budget = None, as_json: Json = False, cache_dir: CacheDir = None) -> None:
+                self_contact: SelfContact = None, budget: Budget = None, as_json: Json = False,
+                cache_dir: CacheDir = None) -> None:
     """Turn a standing FROM into TO: which metamodules stay, which leave, which come."""
     from roombots.furniture.library import load_goal
     from roombots.furniture.plan import precheck
     from roombots.furniture.reshape import ReshapeOptions, reshape
 
     t, strat, opts, mode = _kind(kind), _strategy(strategy), _plan_options(budget), _coordination(coordination)
+    check = _self_contact(self_contact)
     check_seed(seed)
     a, b = load_goal(source), load_goal(target)
     precheck(a, t, opts)
     precheck(b, t, opts)
     result = reshape(a, b, t, _tables(cache_dir), ReshapeOptions(seed=seed, strategy=strat, scratch=scratch,
-                                                                 coordination=mode, plan=opts))
+                                                                 coordination=mode, self_contact=check,
+                                                                 plan=opts))
     doc = result.to_json()
     emit(doc, result.summary(), as_json=as_json)
 

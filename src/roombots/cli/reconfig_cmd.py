@@ -3,9 +3,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
-import sys
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -30,6 +30,9 @@ Drift = Annotated[float, typer.Option(help="Clock rates drawn in 1 +- this.")]
 FailMetamodule = Annotated[int | None, typer.Option(help="Id of a metamodule that stops for ever.")]
 FailAt = Annotated[float | None, typer.Option(help="Simulated time of that failure, s.")]
 Scheduler = Annotated[str, typer.Option("--scheduler", help="Dask scheduler address (default: run here).")]
+SelfContact = Annotated[str | None, typer.Option(
+    "--self-contact", help="check (no leg passing >2 mm into its own metamodule; default with "
+    "reserve) or ignore (default with none).")]
 
 
 def _warn(text: str) -> None:
@@ -75,13 +78,12 @@ def run_cmd(
     cache_dir: CacheDir = None,
     physics: Annotated[bool, typer.Option("--physics", help="Then execute the trace in MuJoCo.")] = False,
     video: Annotated[Path | None, typer.Option("--video", help="With --physics: render it to this .mp4.")] = None,
-    self_contact: Annotated[str | None, typer.Option(
-        "--self-contact", help="check (no leg passing >2 mm into its own metamodule; default with "
-        "reserve) or ignore (default with none).")] = None,
+    self_contact: SelfContact = None,
 ) -> None:
     """Run one reconfiguration; exit 0 whatever the outcome, 2 on bad input."""
     from roombots.paper.reconfig_run import ReconfigRunOptions, parse_kind, parse_strategy, run_reconfiguration
     from roombots.reconfig.run.faults import parse_faults
+    from roombots.reconfig.run.policy import parse_self_contact
 
     check_seed(seed)
     if metamodules is not None:
@@ -94,14 +96,15 @@ def run_cmd(
     options = ReconfigRunOptions(recipe=recipe, kind=parse_kind(kind), strategy=parse_strategy(strategy), seed=seed,
                                  metamodules=metamodules, initial=initial, check=check,
                                  coordination=mode, faults=faults, drift=drift,
-                                 self_contact=_self_contact(self_contact, mode.value))
+                                 self_contact=parse_self_contact(self_contact, mode))
     if physics:  # the physical execution reads the trace: write one (cli/physics_cmd.py)
         from roombots.cli.physics_cmd import physics_trace_path
 
         trace = physics_trace_path(trace, video)
-    with progress(f"reconfig run {recipe} {kind} seed {seed}", unit="seeds filled") as bar:
+    bar = progress(f"reconfig run {recipe} {kind} seed {seed}", unit="seeds filled")
+    with contextlib.ExitStack() as shown:  # shown once the recipe passed its checks (bad input: one line)
         doc, line = run_reconfiguration(options, cache_dir=cache_dir, trace=trace, log=_warn,
-                                        on_event=RunProgress(bar))
+                                        on_event=RunProgress(bar), on_checked=lambda: shown.enter_context(bar))
     if physics and trace is not None:
         from roombots.cli.physics_cmd import run_with_physics
 
@@ -111,17 +114,21 @@ def run_cmd(
 
 def _sweep_options(*, workers: int, out: Path | None, coordination: str, message_loss: float,
                    message_delay: float, drift: float, fail_metamodule: int | None,
-                   fail_at: float | None) -> tuple[Any, Any]:
+                   fail_at: float | None, self_contact: str | None) -> Any:
     """The checks shared by the multi-run commands (workers, the Markdown output, the fault
-    numbers), then the coordination mode and faults (``reconfig.run.faults.parse_faults``)."""
+    numbers), then their ``RunPolicy``: the coordination mode and faults
+    (``reconfig.run.faults.parse_faults``) and the self-contact check."""
     from roombots.reconfig.run.faults import parse_faults
+    from roombots.reconfig.run.policy import RunPolicy, parse_self_contact
 
     check_count(workers, flag="--workers", maximum=1024)
     if out is not None:
         check_output(out, flag="--out", suffixes=(".md",))
     check_fault_numbers(message_delay=message_delay, fail_at=fail_at)
-    return parse_faults(coordination=coordination, message_loss=message_loss, delay_s=message_delay,
-                        drift=drift, fail_metamodule=fail_metamodule, fail_at_s=fail_at)
+    mode, faults = parse_faults(coordination=coordination, message_loss=message_loss, delay_s=message_delay,
+                                drift=drift, fail_metamodule=fail_metamodule, fail_at_s=fail_at)
+    return RunPolicy(coordination=mode, faults=faults, drift=drift,
+                     self_contact=parse_self_contact(self_contact, mode))
 
 
 @reconfig_app.command("sweep")
@@ -146,27 +153,27 @@ def sweep_cmd(
     drift: Drift = 0.1,
     fail_metamodule: FailMetamodule = None,
     fail_at: FailAt = None,
+    self_contact: SelfContact = None,
     cache_dir: CacheDir = None,
 ) -> None:
     """Many runs (types x strategies x initial conditions x seeds), here or on a Dask cluster."""
     from roombots.paper.reconfig_run import parse_kind, parse_strategy
     from roombots.paper.reconfig_sweep import parse_ints, plan_sweep, run_sweep, summary, sweep_markdown
-    from roombots.paper.sweeps import check_address
+    from roombots.paper.sweeps import check_reachable
     from roombots.reconfig.planning.recipe import load_recipe
 
     if metamodules is not None:
         check_count(metamodules, flag="--metamodules", maximum=10_000)
-    mode, faults = _sweep_options(workers=workers, out=out, coordination=coordination, message_loss=message_loss,
-                                  message_delay=message_delay, drift=drift, fail_metamodule=fail_metamodule,
-                                  fail_at=fail_at)
+    policy = _sweep_options(workers=workers, out=out, coordination=coordination, message_loss=message_loss,
+                            message_delay=message_delay, drift=drift, fail_metamodule=fail_metamodule,
+                            fail_at=fail_at, self_contact=self_contact)
     if scheduler:
-        check_address(scheduler)
+        check_reachable(scheduler)
     goal = load_recipe(recipe)
     types = [parse_kind(k) for k in kinds.split(",") if k.strip()] if kinds else list(goal.types)
     runs = plan_sweep(goal, types, [parse_strategy(v) for v in strategies.split(",") if v.strip()],
                       parse_ints(seeds, "--seeds"), parse_ints(initials, "--initials"), layout=layout,
-                      metamodules=metamodules, coordination=mode, faults=faults, drift=drift,
-                      cache_dir=str(cache_dir) if cache_dir else None)
+                      metamodules=metamodules, policy=policy, cache_dir=str(cache_dir) if cache_dir else None)
     if check:
         from roombots.paper.reconfig_run import cloud_tables
         from roombots.reconfig.planning.recipe_check import validate
@@ -181,10 +188,7 @@ def sweep_cmd(
     if out:
         out.write_text(md)
     if as_json:
-        print(json.dumps({"sweep": {"recipe": goal.name, "coordination": mode.value, "layout": layout,
-                                    "message_loss": faults.message_loss, "delay_s": faults.delay_s,
-                                    "drift": drift, "fail_metamodule": faults.fail_metamodule,
-                                    "fail_at_s": faults.fail_at_s if faults.fail_metamodule is not None else None},
+        print(json.dumps({"sweep": {"recipe": goal.name, "layout": layout, **policy.to_json()},
                           "runs": records, "summary": summary(records)}))
     else:
         print(md, end="")
@@ -266,19 +270,34 @@ def table1_cmd(
     drift: Drift = 0.1,
     fail_metamodule: FailMetamodule = None,
     fail_at: FailAt = None,
+    self_contact: SelfContact = None,
     cache_dir: CacheDir = None,
+    physics: Annotated[bool, typer.Option("--physics", help="Also execute every run in MuJoCo "
+                                                            "(docs/reconfig.md, Table 1 in physics).")] = False,
+    physics_dir: Annotated[Path | None, typer.Option("--physics-dir", help="Folder of the physical records "
+                                                     "(resumable; default: the cache's table1-physics).")] = None,
 ) -> None:
     """Run the 36 cube experiments of Table 1 and print them beside the paper's."""
     from roombots.paper.table1 import reproduce_table1, table1_markdown, totals
 
-    mode, faults = _sweep_options(workers=workers, out=out, coordination=coordination, message_loss=message_loss,
-                                  message_delay=message_delay, drift=drift, fail_metamodule=fail_metamodule,
-                                  fail_at=fail_at)
+    policy = _sweep_options(workers=workers, out=out, coordination=coordination, message_loss=message_loss,
+                            message_delay=message_delay, drift=drift, fail_metamodule=fail_metamodule,
+                            fail_at=fail_at, self_contact=self_contact)
+    if scheduler:
+        from roombots.paper.sweeps import check_reachable
+
+        check_reachable(scheduler)
+    if physics:
+        from roombots.cli.physics_cmd import table1_physics
+
+        table1_physics(out=out, as_json=as_json, workers=workers, cache_dir=cache_dir, policy=policy,
+                           root=physics_dir, scheduler=scheduler)
+        return
     with progress("reproduce table1", total=36, unit="runs") as bar:
         records = reproduce_table1(workers=workers, cache_dir=cache_dir,
                                    on_clouds=lambda d, n: bar.update(info=f"cloud table {d}/{n}"),
                                    on_experiments=lambda d, n: bar.update(d, total=n, info=""),
-                                   coordination=mode, faults=faults, drift=drift, scheduler=scheduler or None)
+                                   policy=policy, scheduler=scheduler or None)
     md = table1_markdown(records)
     if out:
         out.write_text(md)
@@ -312,24 +331,28 @@ def bench_cmd(
     coordination: CoordinationOpt = "reserve",
     sim_time: Annotated[float | None, typer.Option("--sim-time", help="Stop each run after this much "
                                                    "simulated time, s (default: until built).")] = None,
+    self_contact: SelfContact = None,
     cache_dir: CacheDir = None,
 ) -> None:
     """Cost per move of a room full of cubes (N / 4 pieces built at once), one process per size:
     ms per move, peak memory, the ratio at 1000 to 64 (docs/reconfig.md, Scale)."""
     from roombots.paper.bench_reconfig import check_counts, check_sim_time, measure_in_child, parse_counts, summary
     from roombots.reconfig.agent.coordination import parse_coordination
+    from roombots.reconfig.run.policy import RunPolicy, parse_self_contact
 
     counts = check_counts(parse_counts(sizes))
     mode = parse_coordination(coordination)
+    policy = RunPolicy(coordination=mode, self_contact=parse_self_contact(self_contact, mode))
     check_sim_time(sim_time)
     rows: list[dict[str, Any]] = []
     with progress("bench reconfig", total=len(counts), unit="sizes") as bar:
         for count in counts:
             bar.update(len(rows), info=f"{count} metamodules running")
-            rows.append(measure_in_child(count, coordination=mode, cache_dir=cache_dir, sim_time_s=sim_time))
+            rows.append(measure_in_child(count, policy=policy, cache_dir=cache_dir, sim_time_s=sim_time))
             bar.update(len(rows), info=f"{count} metamodules done")
     sm = summary(rows)
-    doc = {"benchmark": "reconfig", "coordination": mode.value, "rows": rows, "summary": sm}
+    doc = {"benchmark": "reconfig", "coordination": mode.value, "self_contact": policy.self_contact, "rows": rows,
+           "summary": sm}
     if as_json:
         print(json.dumps(doc))
         return
@@ -341,13 +364,3 @@ def bench_cmd(
     if "ratio_wall" in sm:
         big, ref = sm["ratio_sizes"]
         print(f"cost per move at {big} / at {ref}: {sm['ratio_wall']:.2f} wall, {sm['ratio_cpu']:.2f} CPU")
-
-
-def _self_contact(flag: str | None, coordination: str) -> bool:
-    """``--self-contact``: check -> True, ignore -> False, unset -> on with reserve only."""
-    if flag is None:
-        return coordination == "reserve"
-    if flag not in ("check", "ignore"):
-        print(f"--self-contact: expected check or ignore, got {flag!r}", file=sys.stderr)
-        raise typer.Exit(2)
-    return flag == "check"

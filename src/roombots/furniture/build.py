@@ -9,7 +9,7 @@ file's own frame: the recipe keeps that frame) equal the goal's cells.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +39,19 @@ class BuildOptions:
     coordination: Coordination = Coordination.RESERVE
     """The reserve protocol (default, as for ``reconfig run``: a move starts once every
     metamodule in range granted its cloud), or ``none``, the paper's free-running controllers."""
+    self_contact: bool | None = None
+    """No leg passing more than 2 mm into its own metamodule (``RunConfig.self_contact``), in the
+    run and in the plan; None: on with ``reserve``, off with ``none`` (as ``reconfig run``)."""
+
+    @property
+    def checks_self_contact(self) -> bool:
+        """``self_contact`` resolved against the coordination."""
+        return resolve_self_contact(self.self_contact, self.coordination)
+
+
+def resolve_self_contact(flag: bool | None, coordination: Coordination) -> bool:
+    """``--self-contact``: check -> True, ignore -> False, unset -> on with ``reserve`` only."""
+    return coordination is Coordination.RESERVE if flag is None else flag
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -52,6 +65,7 @@ class BuildResult:
     strategy: Strategy
     seed: int
     coordination: Coordination = Coordination.RESERVE
+    self_contact: bool = True
 
     @property
     def success(self) -> bool:
@@ -68,7 +82,8 @@ class BuildResult:
         r = self.result
         return {
             "goal": self.plan.goal.name, "type": self.plan.kind.name, "strategy": self.strategy.value,
-            "coordination": self.coordination.value, "seed": self.seed, "success": self.success,
+            "coordination": self.coordination.value, "self_contact": self.self_contact, "seed": self.seed,
+            "success": self.success,
             "outcome": self.outcome,
             "metamodules": self.metamodules, "moves": r.moves, "collisions": r.collisions,
             "simulated_s": round(r.sim_time_s, 3), "seeds_filled": r.seeds_filled,
@@ -88,8 +103,9 @@ def build(goal: Goal, kind: MetamoduleType, tables: Tables, options: BuildOption
     """Plan ``goal`` for ``kind`` and assemble it from metamodules lying on the floor."""
     opts = options or BuildOptions()
     popts = plan_options or PlanOptions()
+    popts = replace(popts, self_contact=opts.checks_self_contact)  # plan the legs the run may take
     if opts.metamodules is not None:
-        popts = PlanOptions(search=popts.search, verify=popts.verify, metamodules=opts.metamodules)
+        popts = replace(popts, metamodules=opts.metamodules)
     return assemble(plan(goal, kind, tables, popts), tables, opts)
 
 
@@ -101,7 +117,9 @@ def assemble(planned: Plan, tables: Tables, options: BuildOptions | None = None)
     count = opts.metamodules or len(planned.seeds)
     writer = TraceWriter(opts.trace) if opts.trace else None
     sim = Simulation(RunConfig(recipe=planned.recipe, kind=kind, strategy=opts.strategy, seed=opts.seed,
-                               metamodules=count, coordination=opts.coordination), tables, writer)
+                               metamodules=count, coordination=opts.coordination,
+                               self_contact=opts.checks_self_contact), tables, writer)
     result = sim.run()
     return BuildResult(plan=planned, result=result, final_cells=settled_cells(sim), metamodules=count,
-                       strategy=opts.strategy, seed=opts.seed, coordination=opts.coordination)
+                       strategy=opts.strategy, seed=opts.seed, coordination=opts.coordination,
+                       self_contact=opts.checks_self_contact)

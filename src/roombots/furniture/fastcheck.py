@@ -52,7 +52,10 @@ class Witness:
     floor: bool
     """True when the previous state's foot is latched to a floor port."""
     arrivals: int = 1
-    """Arrival configurations found of the witness's kind (floor or not), up to the count asked."""
+    """Ways in found, up to the count asked: distinct states (foot frame, configuration) of the
+    witness's kind (floor or not) with a free step into an arrival whose fold is free, counted
+    at the arrivals that have an entered state (a controller's approach layer 0, seen with the
+    planner's conservative knowledge)."""
 
 
 class FillTest:
@@ -153,8 +156,8 @@ class FillTest:
         before the arrival must itself have a free step into it (a walking metamodule can get
         there: the approach layers of the controllers then have a second layer; a preference,
         so only the first ``ENTRY_TRIES`` states before each arrival are tried). ``floor``: only
-        arrivals from the floor. ``count``: go on until that many arrival configurations of the
-        first witness's kind are found (``Witness.arrivals``: how many ways in there are)."""
+        arrivals from the floor. ``count``: go on until that many ways in of the first witness's
+        kind are found (``Witness.arrivals``: states before an arrival with a free step into it)."""
         a = self.arrays.reach
         tv = np.asarray(foot)
         rounds: list[list[tuple[int, int, bool]]] = [[], []]
@@ -170,7 +173,7 @@ class FillTest:
             rounds[0].extend((r, int(e), True) for e in np.flatnonzero(fold & on_floor))
             rounds[1].extend((r, int(e), False) for e in np.flatnonzero(fold & ~on_floor))
         first: Witness | None = None
-        found = 0
+        ways: set[tuple[Frame, int]] = set()
         for r, e, on in rounds[0] + ([] if floor else rounds[1]):
             if first is not None and on != first.floor:
                 break
@@ -183,17 +186,18 @@ class FillTest:
             dist = self.waypoints(prev).distances_to(end)
             ok = backs & (dist == changed(end) if direct else dist >= 0)
             ok[end] = False
-            for i, b in enumerate(np.flatnonzero(ok)):
+            before = np.flatnonzero(ok)
+            for i, b in enumerate(before):
                 if not entry or self.entered(prev, int(b), direct):
-                    found += 1
+                    ways.update((prev, int(c)) for c in before)  # every state there steps in
                     if first is None:
                         first = Witness(frame=(r, foot), arrival=e, previous=prev, before=int(b), floor=on)
                     break
                 if i + 1 >= ENTRY_TRIES:
                     break
-            if found >= count:
+            if len(ways) >= count:
                 break
-        return None if first is None else replace(first, arrivals=found)
+        return None if first is None else replace(first, arrivals=min(len(ways), count))
 
 
 ENTRY_TRIES = 4

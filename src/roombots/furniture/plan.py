@@ -45,6 +45,10 @@ class PlanOptions:
     """Check the recipe with ``recipe_check.validate`` (the proof; about 0.1 s per seed)."""
     metamodules: int | None = None
     """Metamodules of the start layout (default: as many as the goal needs)."""
+    self_contact: bool = True
+    """Plan with the legs a run checking self-contact may take (``--self-contact check``, the
+    default with ``reserve``): a leg that passes more than 2 mm into its own metamodule
+    (``reconfig.grid.self_contact``) counts as blocked in the search and in the proof."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -91,14 +95,17 @@ class Tier:
     """The last search: the full ``recipe_check`` semantics and the whole budget."""
     strong: int = 1
     """Within a structure, seeds with at least this many ways in from the floor go first."""
+    hard: bool = False
+    """Only seeds with at least ``strong`` ways in (no fallback to fewer within the search)."""
 
 
 def tiers(kind: MetamoduleType, metamodules: int = 1) -> tuple[Tier, ...]:
     """The searches to run, in order, until one finds an order.
 
     Preferred first, each with a small budget (``PREFERENCE_STATES``): seeds a controller fills
-    with direct paths, arriving from the floor, those with many ways in from the floor first
-    (``STRONG_ARRIVALS``); the same with arrivals from anywhere allowed after those; then both
+    with direct paths, arriving from the floor, every one with at least 32, then 16 ways in from
+    the floor (``MANY_WAYS``, a requirement); then those with many ways in first
+    (``STRONG_ARRIVALS``, a preference); the same with arrivals from anywhere allowed after those; then both
     without the preference for many ways in. A seed reachable
     only through waypoint detours is never filled by a controller that can still walk directly
     (it tries direct moves first), and one reachable only from the top of the structure needs a
@@ -113,7 +120,8 @@ def tiers(kind: MetamoduleType, metamodules: int = 1) -> tuple[Tier, ...]:
     if kind is MetamoduleType.PAR:
         return (Tier(direct=False, floor=True, final=False, strong=STRONG_ARRIVALS),
                 Tier(direct=False, floor=True, final=False), Tier(direct=False, floor=False, final=True))
-    return (Tier(direct=True, floor=True, final=False, strong=STRONG_ARRIVALS),
+    return (*(Tier(direct=True, floor=True, final=False, strong=ways, hard=True) for ways in MANY_WAYS),
+            Tier(direct=True, floor=True, final=False, strong=STRONG_ARRIVALS),
             Tier(direct=True, floor=False, final=False, strong=STRONG_ARRIVALS),
             Tier(direct=True, floor=True, final=False), Tier(direct=True, floor=False, final=False),
             Tier(direct=False, floor=False, final=True))
@@ -122,9 +130,15 @@ def tiers(kind: MetamoduleType, metamodules: int = 1) -> tuple[Tier, ...]:
 PREFERENCE_STATES = 30
 """Budget of a preferred search: ``PREFERENCE_STATES`` + 3 x metamodules structures (an order
 found without backtracking expands one structure per metamodule) ..."""
-STRONG_ARRIVALS = 6
-"""In the first search, a seed with at least this many arrival configurations from the floor
-(each with an entry step) goes before one with fewer: a controller finds a way in more easily."""
+MANY_WAYS = (32, 16)
+"""The first searches: every seed with at least this many ways in from the floor (distinct floor
+states with a free step into an arrival: the controllers' approach layer 0, ``Witness.arrivals``),
+the most first: a walking controller finds a way in more easily. The paper's cube from its
+cells, seeds 0-3 with ``reserve`` (docs/furniture.md): for PER a plan with a seed of 16 ways in
+assembled 0 of 4, one with at least 32 (like the hand recipe's, at least 34) 3 of 4."""
+STRONG_ARRIVALS = 16
+"""In the searches after those, a seed with at least this many ways in from the floor goes
+before one with fewer (no longer a requirement)."""
 STRONG_UP_TO = 12
 """Largest goal, in metamodules, whose plan first looks for seeds with many ways in (the library's
 pieces have 3 to 11)."""
@@ -142,6 +156,16 @@ def resolve_world(goal: Goal, metamodules: int) -> tuple[World, Layout]:
         layout = default_layout(goal.cells, metamodules)
     world = goal.world if goal.world is not None else default_world(goal.cells, layout, metamodules)
     return world, layout
+
+
+def contact_tables(tables: Tables, self_contact: bool) -> Tables:
+    """``tables`` with the self-contact view of its clouds (``with_self_contact``, one per base
+    table, so its leg graphs are built once) when ``self_contact``, else ``tables`` itself."""
+    if not self_contact:
+        return tables
+    from roombots.reconfig.grid.self_contact import with_self_contact
+
+    return Tables(with_self_contact(tables.clouds))
 
 
 def precheck(goal: Goal, kind: MetamoduleType, options: PlanOptions | None = None) -> None:
@@ -177,6 +201,7 @@ def plan(goal: Goal, kind: MetamoduleType, tables: Tables, options: PlanOptions 
     opts = options or PlanOptions()
     started = time.perf_counter()
     precheck(goal, kind, opts)
+    tables = contact_tables(tables, opts.self_contact)
     count = max(goal.metamodules, opts.metamodules or 0)
     world, layout, pieces = _prepare(goal, kind, count)
     fixed = _initial(goal, pieces, initial)
@@ -188,7 +213,7 @@ def plan(goal: Goal, kind: MetamoduleType, tables: Tables, options: PlanOptions 
             opts.search, max_states=min(opts.search.max_states, PREFERENCE_STATES + 3 * goal.metamodules),
             max_checks=min(opts.search.max_checks, PREFERENCE_CHECKS + PREFERENCE_CHECKS_PER * goal.metamodules))
         search = OrderSearch(arrays, world, goal.cells, pieces, budget, fixed, direct=tier.direct,
-                             floor=tier.floor, entry=not tier.final, strong=tier.strong)
+                             floor=tier.floor, entry=not tier.final, strong=tier.strong, hard=tier.hard)
         t0 = time.perf_counter()
         try:
             order = search.solve()

@@ -17,19 +17,18 @@ Compared with building TO from scratch (``build``) with the same seed and strate
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
-from roombots.furniture.build import BuildOptions, BuildResult, build, settled_cells
+from roombots.furniture.build import BuildOptions, BuildResult, build, resolve_self_contact, settled_cells
 from roombots.furniture.goal import Goal
 from roombots.furniture.kinds import as_transform
 from roombots.furniture.placements import Placement
-from roombots.furniture.plan import PlanOptions
+from roombots.furniture.plan import PlanOptions, contact_tables
 from roombots.furniture.reshape_plan import ReshapePlan, plan_reshape
 from roombots.lattice.cells import Cell
 from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
-from roombots.reconfig.agent.messages import SeedMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
 from roombots.reconfig.grid.knowledge import Knowledge
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
@@ -51,6 +50,9 @@ class ReshapeOptions:
     strategy: Strategy = Strategy.SLOPE
     coordination: Coordination = Coordination.RESERVE
     """As ``BuildOptions.coordination`` (default ``reserve``, issue 13)."""
+    self_contact: bool | None = None
+    """As ``BuildOptions.self_contact`` (None: on with ``reserve``): in both plans, the leaving
+    steps and both runs."""
     scratch: bool = True
     """Also build TO from scratch with the same seed and strategy, to compare."""
     plan: PlanOptions = field(default_factory=PlanOptions)
@@ -134,7 +136,7 @@ def _knowledge(kind: MetamoduleType, tables: Tables, world: World, standing: lis
         body_cells.update(here)
         if i < len(standing):
             structure.update(here)
-    return Knowledge(world=world, bodies=frozenset(bodies), body_cells=frozenset(body_cells),
+    return Knowledge(world=world, view=tables.clouds.VIEW, bodies=frozenset(bodies), body_cells=frozenset(body_cells),
                      sockets=frozenset(socket_sites(structure, world)))
 
 
@@ -166,28 +168,14 @@ def come_phase(kind: MetamoduleType, tables: Tables, plan: ReshapePlan, parked: 
     stays = [_stand(p) for p in plan.stays]
     count = len(stays) + len(parked) + plan.from_floor
     sim = Simulation(RunConfig(recipe=plan.target.recipe, kind=kind, strategy=options.strategy,
-                               seed=options.seed, metamodules=count, coordination=options.coordination),
+                               seed=options.seed, metamodules=count, coordination=options.coordination,
+                               self_contact=resolve_self_contact(options.self_contact, options.coordination)),
                      tables)
-    for body, state in zip(sim.bodies, stays + parked, strict=False):
-        body.controller.state = state
-    for i in range(len(stays)):
-        c = sim.bodies[i].controller
-        c.settled, c.claimed = True, i
-    for body in sim.bodies:  # the run's spatial indexes: feet where they now stand, the stays not live
-        ident, cell = body.controller.ident, body.controller.state.site.cell
-        sim.feet.put(ident, cell)
-        if body.controller.settled:
-            sim.live.remove(ident)  # a settled metamodule takes no part in the reserve protocol
-        else:
-            sim.live.put(ident, cell)
+    for i, state in enumerate(stays):  # TO's first seeds, settled (indexes and controllers told)
+        sim.place(i, state, settled_in=i)
+    for i, state in enumerate(parked, start=len(stays)):
+        sim.place(i, state)
     sim.start()
-    for i in range(len(stays)):
-        c = sim.bodies[i].controller
-        sim.filled.add(i)
-        message = SeedMessage(sender=i, time_s=0.0, seed=i, status="filled", final=c.status(0.0))
-        for other in sim.bodies:
-            other.controller.receive(message, 0.0)
-    sim._refresh_active(sim.bodies)  # the filled seeds changed targets and settled the stays
     while sim.step():
         pass
     return sim.finish(), settled_cells(sim)
@@ -197,13 +185,16 @@ def reshape(a: Goal, b: Goal, kind: MetamoduleType, tables: Tables,
             options: ReshapeOptions | None = None) -> ReshapeResult:
     """Plan and run FROM ``a`` -> TO ``b``; with ``options.scratch``, build ``b`` from scratch too."""
     opts = options or ReshapeOptions()
-    planned = plan_reshape(a, b, kind, tables, opts.plan)
-    moves, parked = leave_phase(kind, tables, planned)
+    check = resolve_self_contact(opts.self_contact, opts.coordination)
+    popts = replace(opts.plan, self_contact=check)
+    planned = plan_reshape(a, b, kind, tables, popts)
+    moves, parked = leave_phase(kind, contact_tables(tables, check), planned)
     leave_s = sum(m.joint_time_s + LATCH_TIME_S + UNLATCH_TIME_S for m in moves)
-    result, final = come_phase(kind, tables, planned, parked, opts)
+    result, final = come_phase(kind, tables, planned, parked, replace(opts, self_contact=check))
     scratch = None
     if opts.scratch:
         scratch = build(b, kind, tables, BuildOptions(seed=opts.seed, strategy=opts.strategy,
-                                                      coordination=opts.coordination), opts.plan)
+                                                      coordination=opts.coordination, self_contact=check),
+                        popts)
     return ReshapeResult(plan=planned, leave_moves=tuple(moves), leave_s=leave_s, result=result,
                          final_cells=final, scratch=scratch, seed=opts.seed, strategy=opts.strategy)

@@ -7,7 +7,8 @@ world around both with room for a start row. The plan:
 1. FROM's own plan (``plan.plan``) says how it stands: its placements (cells and foot sites).
 2. *Stay*: FROM's placements whose cells are all TO cells, whose foot latches into the floor or
    into another staying one (they stay latched when the rest leaves). If no reshape works with
-   all of them, with one fewer (the last-built dropped first), and at last with none.
+   all of them, subsets with fewer (the last-built dropped first; only those whose complement
+   in TO still splits into placements), and at last with none.
 3. *Leave*: the other placements leave one at a time (``leaving.leave``: unfold and step off,
    the reverse of an arrival and a fold, then walk off a few steps), a metamodule never before
    one latched into it, each with the ones still standing as the structure and the ones
@@ -20,24 +21,29 @@ world around both with room for a start row. The plan:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from itertools import combinations
 
 import numpy as np
 
 from roombots.errors import GoalError
 from roombots.fileformat import fail
 from roombots.furniture.fastcheck import FillTest, rotate
-from roombots.furniture.goal import Goal, StartSpec, default_layout, default_world
-from roombots.furniture.kinds import kind_arrays
+from roombots.furniture.goal import Goal, Layout, StartSpec, default_layout, default_world
+from roombots.furniture.kinds import kind_arrays, reach_arrays
 from roombots.furniture.leaving import Leaving, leave
 from roombots.furniture.occupancy import SOLID, Occupancy
-from roombots.furniture.placements import Placement
-from roombots.furniture.plan import Plan, PlanOptions, plan
+from roombots.furniture.placements import Placement, placements
+from roombots.furniture.plan import Plan, PlanOptions, contact_tables, plan
+from roombots.furniture.tiling import Tiler
 from roombots.lattice.cells import Cell
+from roombots.reconfig.grid.world import World
 from roombots.reconfig.planning.planner import Tables
 from roombots.robot.metamodule import MetamoduleType
 
+MAX_STAY_SETS = 24
+"""Sets of staying placements tried (``stay_sets``) before only none staying is left."""
 MAX_LEAVE_TRIES = 2000
 """Leave tests of one depth-first search over leaving orders."""
 
@@ -67,37 +73,65 @@ class ReshapePlan:
 
 
 def shared_goals(a: Goal, b: Goal) -> tuple[Goal, Goal]:
-    """FROM and TO in one world with one start row (room for every metamodule of both)."""
+    """FROM and TO in one world with one start row (room for every metamodule of both): the
+    default world around both, or a goal's own world when that start row fits in it."""
     cells = tuple(sorted(set(a.cells) | set(b.cells)))
     count = a.metamodules + b.metamodules
     layout = default_layout(cells, count)
-    world = a.world or b.world or default_world(cells, layout, count)
+    world = default_world(cells, layout, count)
+    given = a.world or b.world  # a goal's own world, when the shared start row fits in it
+    if given is not None and all(given.free(c) for c in _row_cells(layout, count)):
+        world = given
     start = StartSpec(metamodules=None, origin=layout.origin, direction=layout.direction, spacing=layout.spacing)
     return replace(a, world=world, start=start), replace(b, world=world, start=start)
 
 
-def stay_sets(order: Sequence[Placement], target: set[Cell]) -> list[list[Placement]]:
-    """Candidate sets of staying placements, most first: all that fit TO and stay latched, then
-    with one dropped (last-built first), then none."""
-    def latched(chosen: Sequence[Placement]) -> list[Placement]:
-        kept: list[Placement] = []
+def _row_cells(layout: Layout, count: int) -> list[Cell]:
+    """The floor cells the start row's ``count`` straight bodies lie in."""
+    (ox, oy), (dx, dy), (sx, sy) = layout.origin, layout.direction, layout.spacing
+    return [(ox + i * sx + k * dx, oy + i * sy + k * dy, 0) for i in range(count) for k in range(4)]
+
+
+def stay_sets(order: Sequence[Placement], target: set[Cell],
+              tileable: Callable[[Sequence[Placement]], bool] | None = None) -> list[list[Placement]]:
+    """Candidate sets of staying placements, most first: every subset of FROM's placements that
+    fit TO in which each foot latches into the floor, a wall or an earlier staying one; larger
+    sets first, among sets of one size those that drop the last-built first; with ``tileable``,
+    only sets whose complement in TO can still split into placements. At most
+    ``MAX_STAY_SETS``, then none staying (always last)."""
+    def latched(chosen: Sequence[Placement]) -> bool:
         cells: set[Cell] = set()
         for p in chosen:
             port = (p.foot[0] + p.normal[0], p.foot[1] + p.normal[1], p.foot[2] + p.normal[2])
-            if p.port == 0 or port in cells:
-                kept.append(p)
-                cells.update(p.cells)
-        return kept
+            if p.port != 0 and port not in cells:
+                return False
+            cells.update(p.cells)
+        return True
 
-    full = latched([p for p in order if set(p.cells) <= target])
-    out = [full]
-    for drop in reversed(full):
-        fewer = latched([p for p in full if p is not drop])
-        if fewer and fewer not in out:
-            out.append(fewer)
-    if [] not in out:
-        out.append([])
-    return out
+    fit = [p for p in order if set(p.cells) <= target]
+    out: list[list[Placement]] = []
+    for drop_count in range(len(fit)):
+        for drop in combinations(range(len(fit) - 1, -1, -1), drop_count):
+            chosen = [p for i, p in enumerate(fit) if i not in drop]
+            if latched(chosen) and (tileable is None or tileable(chosen)):
+                out.append(chosen)
+            if len(out) >= MAX_STAY_SETS:
+                return [*out, []]
+    return [*out, []]
+
+
+def _rest_tiles(goal: Goal, kind: MetamoduleType, world: World) -> Callable[[Sequence[Placement]], bool]:
+    """Whether TO's cells outside a set of staying placements still split into TO's placements
+    (``tiling.Tiler``; past its budget: yes, the plan then decides)."""
+    cells = sorted(goal.cells)
+    bit = {c: 1 << i for i, c in enumerate(cells)}
+    tiler = Tiler(cells, [p.mask for p in placements(reach_arrays(kind), goal.cells, world)])
+    full = (1 << len(cells)) - 1
+
+    def tiles(stays: Sequence[Placement]) -> bool:
+        rest = full & ~sum(bit[c] for p in stays for c in p.cells)
+        return tiler.tileable(rest) is not False
+    return tiles
 
 
 def leaving_order(test: FillTest, standing: Sequence[Placement], leavers: Sequence[Placement],
@@ -152,12 +186,12 @@ def plan_reshape(a: Goal, b: Goal, kind: MetamoduleType, tables: Tables,
     ga, gb = shared_goals(a, b)
     source = plan(ga, kind, tables, opts)
     order = list(source.placements)
-    arrays = kind_arrays(tables.clouds, kind)
+    arrays = kind_arrays(contact_tables(tables, opts.self_contact).clouds, kind)  # the plan's legs
     world = source.world
     occ = Occupancy(world, sorted(set(ga.cells) | set(gb.cells)))
     test = FillTest(arrays, occ)
     last_error: GoalError | None = None
-    for stays in stay_sets(order, set(gb.cells)):
+    for stays in stay_sets(order, set(gb.cells), _rest_tiles(gb, kind, world)):
         leavers = [p for p in order if p not in stays]
         kept = {c for p in stays for c in p.cells}
         reserved = set(gb.cells) - kept

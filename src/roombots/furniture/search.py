@@ -82,7 +82,7 @@ class OrderSearch:
     def __init__(self, arrays: KindArrays, world: World, goal: Sequence[Cell],
                  pieces: Sequence[Placement], options: SearchOptions,
                  initial: Sequence[Placement] = (), direct: bool = False, floor: bool = False,
-                 entry: bool = False, strong: int = 1) -> None:
+                 entry: bool = False, strong: int = 1, hard: bool = False) -> None:
         self.cells = tuple(sorted(goal))
         self.index = {c: i for i, c in enumerate(self.cells)}
         self.full = (1 << len(self.cells)) - 1
@@ -93,6 +93,8 @@ class OrderSearch:
         self.floor = floor
         self.entry = entry
         self.strong = strong
+        self.hard = hard
+        """Seeds with fewer than ``strong`` ways in are not tried at all (not only later)."""
         self.initial = tuple(initial)
         self.base = sum(p.mask for p in self.initial)
         self.pieces = [p for p in pieces if not p.mask & self.base]
@@ -176,7 +178,8 @@ class OrderSearch:
                     later.append(piece)
                 continue
             if witness.arrivals < self.strong:
-                weak.append(piece)
+                if not self.hard:
+                    weak.append(piece)
                 continue
             below = self._below(piece, structure)
             if below is not None:

@@ -40,7 +40,8 @@ def _reachable_from(recipe: Recipe, kind: MetamoduleType, tables: Tables, first:
     bodies: set[HalfCell] = set()
     for i, seed in enumerate(seeds):
         if i >= first:
-            knowledge = Knowledge(world=recipe.world, bodies=frozenset(bodies), body_cells=frozenset(built),
+            knowledge = Knowledge(world=recipe.world, view=tables.clouds.VIEW, bodies=frozenset(bodies),
+                                  body_cells=frozenset(built),
                                   sockets=frozenset(socket_sites(built, recipe.world)),
                                   no_stand=frozenset(c for s in seeds[i + 1:] for c in s.cells))
             final = fill_reachable(kind, tables, seed, knowledge)

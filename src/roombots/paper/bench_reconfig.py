@@ -34,6 +34,7 @@ from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.planning.recipe import load_recipe
 from roombots.reconfig.run.outcomes import DeadlockRule
+from roombots.reconfig.run.policy import RunPolicy
 from roombots.reconfig.run.room import Room, RoomLayout, run_room
 from roombots.reconfig.run.simulation import RunConfig
 from roombots.robot.metamodule import MetamoduleType
@@ -94,7 +95,7 @@ def walk_cells(room: Room, kind: MetamoduleType) -> int:
                for i, (x, y) in enumerate(feet))
 
 
-def measure(metamodules: int, *, coordination: Coordination = Coordination.RESERVE,
+def measure(metamodules: int, *, policy: RunPolicy = RunPolicy(),
             kind: MetamoduleType = MetamoduleType.SRZ, cache_dir: Path | None = None,
             sim_time_s: float | None = None) -> dict[str, Any]:
     """One row, in this process: warm the tables with one piece, then time the room (until it
@@ -105,7 +106,7 @@ def measure(metamodules: int, *, coordination: Coordination = Coordination.RESER
 
     tables = Tables(CloudTable(cache_dir=cache_dir))
     config = RunConfig(recipe=load_recipe("cube"), kind=kind, strategy=Strategy.SLOPE, seed=0,
-                       coordination=coordination)
+                       **policy.config_fields())
     t0 = time.perf_counter()
     run_room(room_for(GROUP), replace(config, seed=config.seed + 1), tables)  # the shared tables
     # (another seed, so the timed run decides afresh and replays nothing)
@@ -128,10 +129,11 @@ def measure(metamodules: int, *, coordination: Coordination = Coordination.RESER
             "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)}
 
 
-def measure_in_child(metamodules: int, *, coordination: Coordination, cache_dir: Path | None,
+def measure_in_child(metamodules: int, *, policy: RunPolicy, cache_dir: Path | None,
                      sim_time_s: float | None = None, timeout_s: float | None = None) -> dict[str, Any]:
     """:func:`measure` in a fresh Python process (its own peak memory); its row."""
-    args = json.dumps({"metamodules": metamodules, "coordination": coordination.value,
+    args = json.dumps({"metamodules": metamodules, "coordination": policy.coordination.value,
+                       "self_contact": policy.self_contact,
                        "cache_dir": str(cache_dir) if cache_dir is not None else None,
                        "sim_time_s": sim_time_s})
     code = "import sys; from roombots.paper.bench_reconfig import child_main; child_main(sys.argv[1])"
@@ -146,7 +148,8 @@ def measure_in_child(metamodules: int, *, coordination: Coordination, cache_dir:
 def child_main(args: str) -> None:
     """Entry of the child process: one JSON row on stdout."""
     a = json.loads(args)
-    row = measure(int(a["metamodules"]), coordination=Coordination(a["coordination"]),
+    policy = RunPolicy(coordination=Coordination(a["coordination"]), self_contact=bool(a["self_contact"]))
+    row = measure(int(a["metamodules"]), policy=policy,
                   cache_dir=Path(a["cache_dir"]) if a["cache_dir"] else None, sim_time_s=a["sim_time_s"])
     print(json.dumps(row))
 

@@ -93,11 +93,12 @@ class ReconfigRunOptions:
 def run_reconfiguration(options: ReconfigRunOptions, *, cache_dir: Path | None = None,
                         trace: Path | None = None,
                         log: Callable[[str], None] | None = None,
-                        on_event: Callable[[dict[str, Any]], None] | None = None) -> tuple[dict[str, Any], str]:
-    """Load and check the recipe, run it (writing the JSON-lines ``trace`` when given, and handing
-    every trace record to ``on_event``: progress); returns the JSON document of ``reconfig run
-    --json`` and its one-line outcome. A grown cloud table is saved to the cache (see
-    :func:`save_table`)."""
+                        on_event: Callable[[dict[str, Any]], None] | None = None,
+                        on_checked: Callable[[], object] | None = None) -> tuple[dict[str, Any], str]:
+    """Load and check the recipe (then ``on_checked()``: the work starts, e.g. the progress
+    display), run it (writing the JSON-lines ``trace`` when given, and handing every trace record
+    to ``on_event``: progress); returns the JSON document of ``reconfig run --json`` and its
+    one-line outcome. A grown cloud table is saved to the cache (see :func:`save_table`)."""
     from roombots.reconfig.planning.recipe import load_recipe
     from roombots.reconfig.planning.recipe_check import validate
     from roombots.reconfig.run.simulation import RunConfig, run
@@ -106,6 +107,8 @@ def run_reconfiguration(options: ReconfigRunOptions, *, cache_dir: Path | None =
     recipe = load_recipe(options.recipe)
     with cloud_tables(cache_dir, log=log) as tables:
         validate(recipe, options.kind, tables if options.check else None)
+        if on_checked is not None:
+            on_checked()
         writer = TraceWriter(trace, listener=on_event) if trace or on_event else None
         result = run(RunConfig(recipe=recipe, kind=options.kind, strategy=options.strategy, seed=options.seed,
                                metamodules=options.metamodules, shift=initial_shift(options.initial),

@@ -18,10 +18,11 @@ from typing import Any
 from roombots.errors import RoombotsError
 from roombots.paper.sweeps import Progress, map_runs, tables_for
 from roombots.paper.table1 import initial_shift
-from roombots.reconfig.agent.coordination import Coordination, ReserveOptions
+from roombots.reconfig.agent.coordination import ReserveOptions
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.planning.recipe import Recipe
-from roombots.reconfig.run.faults import Faults, check_faults
+from roombots.reconfig.run.faults import check_faults
+from roombots.reconfig.run.policy import RunPolicy
 from roombots.robot.metamodule import MetamoduleType
 
 __all__ = ["SweepRun", "plan_sweep", "run_one", "run_sweep", "without_timing", "summary", "sweep_markdown",
@@ -46,18 +47,15 @@ class SweepRun:
     """Initial condition 1..3 of Table 1 (the start-layout shift)."""
     metamodules: int | None = None
     """Number of metamodules (None: the recipe's start layout)."""
-    coordination: Coordination = Coordination.RESERVE
-    faults: Faults = Faults()
-    drift: float = 0.1
-    """Clock rates are drawn uniformly in 1 +- this (dimensionless)."""
+    policy: RunPolicy = RunPolicy()
+    """Coordination, faults, clock drift and the self-contact check of the run."""
     cache_dir: str | None = None
     """Cloud-cache folder of the process that runs it (None: its default cache)."""
 
 
 def plan_sweep(recipe: Recipe, kinds: Sequence[MetamoduleType], strategies: Sequence[Strategy],
                seeds: Sequence[int], initials: Sequence[int] = (1,), *, layout: str = "product",
-               metamodules: int | None = None, coordination: Coordination = Coordination.RESERVE,
-               faults: Faults = Faults(), drift: float = 0.1,
+               metamodules: int | None = None, policy: RunPolicy = RunPolicy(),
                cache_dir: str | None = None) -> list[SweepRun]:
     """The runs of a sweep, per type in the order given; every option checked (one-line
     RoombotsErrors naming the option) before any run starts."""
@@ -76,11 +74,11 @@ def plan_sweep(recipe: Recipe, kinds: Sequence[MetamoduleType], strategies: Sequ
     count = metamodules or recipe.start.metamodules
     if count < 1:
         raise RoombotsError(f"--metamodules: expected a positive number, got {count}")
+    faults = policy.faults
     if faults.fail_metamodule is not None and faults.fail_metamodule >= count:
         raise RoombotsError(f"--fail-metamodule: expected an id 0..{count - 1}, got {faults.fail_metamodule}")
-    check_faults(faults, count, coordination, ReserveOptions(), clock_spread=drift, step_jitter_s=0.5)
-    common: dict[str, Any] = {"recipe": recipe, "metamodules": metamodules, "coordination": coordination,
-                              "faults": faults, "drift": drift, "cache_dir": cache_dir}
+    check_faults(faults, count, policy.coordination, ReserveOptions(), clock_spread=policy.drift, step_jitter_s=0.5)
+    common: dict[str, Any] = {"recipe": recipe, "metamodules": metamodules, "policy": policy, "cache_dir": cache_dir}
     if layout == "cycle":
         return [SweepRun(kind=k, strategy=strategies[s % len(strategies)], seed=s,
                          initial=initials[s % len(initials)], **common) for k in kinds for s in seeds]
@@ -95,7 +93,7 @@ def run_one(task: SweepRun) -> dict[str, Any]:
     tables = tables_for(task.cache_dir)
     config = RunConfig(recipe=task.recipe, kind=task.kind, strategy=task.strategy, seed=task.seed,
                        metamodules=task.metamodules, shift=initial_shift(task.initial),
-                       coordination=task.coordination, faults=task.faults, clock_spread=task.drift)
+                       **task.policy.config_fields())
     t0 = time.perf_counter()
     result = run(config, tables)
     return {"recipe": task.recipe.name, "type": task.kind.name, "strategy": task.strategy.value,

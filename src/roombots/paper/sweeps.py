@@ -25,7 +25,7 @@ from typing import Any, TypeVar
 from roombots.errors import RoombotsError
 from roombots.reconfig.planning.planner import Tables
 
-__all__ = ["tables_for", "check_address", "connect", "map_runs", "CONNECT_TIMEOUT_S"]
+__all__ = ["tables_for", "check_address", "check_reachable", "connect", "map_runs", "CONNECT_TIMEOUT_S"]
 
 CONNECT_TIMEOUT_S = 10.0
 """How long to wait for the scheduler before giving up, s (as the gait executor)."""
@@ -74,6 +74,12 @@ def connect(address: str, timeout_s: float = CONNECT_TIMEOUT_S) -> Any:
     except (OSError, TimeoutError, ValueError) as exc:
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise RoombotsError(f"--scheduler {address}: cannot connect ({reason[:200]})") from None
+
+
+def check_reachable(address: str, timeout_s: float = CONNECT_TIMEOUT_S) -> None:
+    """Connect to the scheduler at ``address`` once and close: the one-line error of
+    :func:`connect` before any work starts or any progress is shown."""
+    connect(address, timeout_s).close()
 
 
 def map_runs(fn: Callable[[T], R], tasks: Sequence[T], *, workers: int = 1, scheduler: str | None = None,

@@ -15,11 +15,10 @@ from pathlib import Path
 from typing import Any
 
 from roombots.errors import RoombotsError
-from roombots.reconfig.agent.coordination import Coordination
 from roombots.reconfig.agent.forcefield import Strategy
 from roombots.reconfig.planning.planner import Tables
 from roombots.reconfig.planning.recipe import Recipe, load_recipe
-from roombots.reconfig.run.faults import Faults
+from roombots.reconfig.run.policy import PAPER, RunPolicy
 from roombots.reconfig.run.simulation import RunConfig, run
 from roombots.reconfig.run.trace import TraceWriter
 from roombots.robot.metamodule import MetamoduleType
@@ -64,14 +63,12 @@ def experiments() -> list[Experiment]:
 
 
 def run_experiment(exp: Experiment, tables: Tables, recipe: Recipe | None = None,
-                   trace: TraceWriter | None = None, *, coordination: Coordination = Coordination.NONE,
-                   faults: Faults = Faults(), drift: float = 0.1) -> dict[str, Any]:
-    """Run one experiment (``coordination``: the paper's controllers or the reserve protocol,
-    with ``faults`` and clock rates in 1 +- ``drift``); the JSON record of ``reproduce table1``."""
+                   trace: TraceWriter | None = None, *, policy: RunPolicy = PAPER) -> dict[str, Any]:
+    """Run one experiment (``policy``: the paper's controllers or the reserve protocol, faults,
+    clock drift, the self-contact check); the JSON record of ``reproduce table1``."""
     recipe = recipe or load_recipe("cube")
     config = RunConfig(recipe=recipe, kind=exp.kind, strategy=exp.strategy, seed=exp.initial,
-                       shift=INITIAL_SHIFTS[exp.initial], coordination=coordination, faults=faults,
-                       clock_spread=drift)
+                       shift=INITIAL_SHIFTS[exp.initial], **policy.config_fields())
     t0 = time.perf_counter()
     result = run(config, tables, trace)
     return {"type": exp.kind.name, "strategy": exp.strategy.value, "initial": exp.initial + 1,
@@ -90,10 +87,8 @@ class Table1Task:
     """Position in :func:`experiments` (the paper's order)."""
     cache_dir: str | None = None
     """Cloud-cache folder of the process that runs it (None: its default cache)."""
-    coordination: Coordination = Coordination.NONE
-    faults: Faults = Faults()
-    drift: float = 0.1
-    """Clock rates are drawn uniformly in 1 +- this (dimensionless)."""
+    policy: RunPolicy = PAPER
+    """Coordination, faults, clock drift and the self-contact check of the run."""
 
 
 def run_task(task: Table1Task) -> dict[str, Any]:
@@ -101,18 +96,17 @@ def run_task(task: Table1Task) -> dict[str, Any]:
     from roombots.paper.sweeps import tables_for
 
     return run_experiment(experiments()[task.index], tables_for(task.cache_dir),
-                          coordination=task.coordination, faults=task.faults, drift=task.drift)
+                          policy=task.policy)
 
 
 def run_table1(workers: int = 2, cache_dir: str | None = None,
                progress: Callable[[int, int], None] | None = None, *,
-               coordination: Coordination = Coordination.NONE, faults: Faults = Faults(),
-               drift: float = 0.1, scheduler: str | None = None) -> list[dict[str, Any]]:
+               policy: RunPolicy = PAPER, scheduler: str | None = None) -> list[dict[str, Any]]:
     """Run all 36 experiments, in ``workers`` local processes (3 consecutive runs, one type, per
     hand-out) or on the Dask cluster at ``scheduler``; paper order."""
     from roombots.paper.sweeps import map_runs
 
-    tasks = [Table1Task(index=i, cache_dir=cache_dir, coordination=coordination, faults=faults, drift=drift)
+    tasks = [Table1Task(index=i, cache_dir=cache_dir, policy=policy)
              for i in range(len(experiments()))]
     return map_runs(run_task, tasks, workers=workers, scheduler=scheduler, progress=progress, chunksize=3)
 
@@ -120,8 +114,7 @@ def run_table1(workers: int = 2, cache_dir: str | None = None,
 def reproduce_table1(*, workers: int = 2, cache_dir: Path | None = None,
                      on_clouds: Callable[[int, int], None] | None = None,
                      on_experiments: Callable[[int, int], None] | None = None,
-                     coordination: Coordination = Coordination.NONE,
-                     faults: Faults = Faults(), drift: float = 0.1,
+                     policy: RunPolicy = PAPER,
                      scheduler: str | None = None) -> list[dict[str, Any]]:
     """Complete the cloud table of every type (saved to the cache when it grew), then run the 36
     experiments (here, or on the Dask cluster at ``scheduler``: its workers read their own cloud
@@ -131,8 +124,8 @@ def reproduce_table1(*, workers: int = 2, cache_dir: Path | None = None,
     from roombots.reconfig.grid.cloud_cache import CloudTable, build
     from roombots.reconfig.run.faults import check_faults
 
-    check_faults(faults, load_recipe("cube").start.metamodules, coordination, ReserveOptions(),
-                 clock_spread=drift, step_jitter_s=RunConfig.step_jitter_s)
+    check_faults(policy.faults, load_recipe("cube").start.metamodules, policy.coordination, ReserveOptions(),
+                 clock_spread=policy.drift, step_jitter_s=RunConfig.step_jitter_s)
     if scheduler:
         from roombots.paper.sweeps import check_address
 
@@ -143,7 +136,7 @@ def reproduce_table1(*, workers: int = 2, cache_dir: Path | None = None,
         table.save()
     where = (str(cache_dir) if cache_dir else None) if scheduler else str(table.cache_dir)
     return run_table1(workers=workers, cache_dir=where, progress=on_experiments,
-                      coordination=coordination, faults=faults, drift=drift, scheduler=scheduler)
+                      policy=policy, scheduler=scheduler)
 
 
 def totals(records: list[dict[str, Any]]) -> dict[str, Any]:

@@ -10,3 +10,13 @@ layers:
   - ["....", "....", "....", "####"]   # z = 2: the backrest
   - ["....", "....", "....", "####"]   # z = 3
   - ["....", "....", "....", "####"]   # z = 4: the top rail
+# The world and start row of the paper's run (those of reconfig/recipes/chair-8.yaml), so that the
+# goal file and the hand-written recipe start from the same floor: only the seeding differs.
+world:
+  floor: {min: [-12, -16], max: [34, 18]}
+  height: 8
+start:
+  metamodules: 8
+  origin: [18, -15]
+  direction: [1, 0]
+  spacing: [0, 4]

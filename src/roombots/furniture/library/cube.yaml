@@ -7,3 +7,13 @@ description: the paper's cube-like 3x3x2 block with a notch (Fig. 5), 4 metamodu
 layers:
   - ["#.#", "###", "###"]   # z = 0 (first string y = 0)
   - ["#.#", "###", "###"]   # z = 1
+# The world and start row of the paper's run (those of reconfig/recipes/cube.yaml), so that the goal
+# file and the hand-written recipe start from the same floor: only the seeding differs.
+world:
+  floor: {min: [-12, -16], max: [34, 18]}
+  height: 6
+start:
+  metamodules: 4
+  origin: [18, -6]
+  direction: [1, 0]
+  spacing: [0, 5]

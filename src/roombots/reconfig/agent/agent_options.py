@@ -45,6 +45,17 @@ class AgentOptions:
     """A step into an approach layer must leave a free step out of its end state (given what it
     knows), as a walking step must: a claimant then does not step into a pocket that a waiting
     neighbour closes (on with the reserve protocol; off: the paper's runs as before)."""
+    retarget_moves: int | None = None
+    """A claimant that made this many moves since its claim (or its last change of aim) without
+    filling its seed gives up the approach foot it walks to (D_seed of eq. 1, the nearest foot of
+    the seed's approach layers) and heads for the nearest one it has not given up (all again once
+    every one was given up): a walk that circles near an approach state it cannot enter ends.
+    None: never (the paper's runs as before; with the reserve protocol: 12)."""
+    make_way_through_claims: bool = False
+    """A metamodule asked to make way may step through the cells of a seed that another
+    metamodule claimed and has not filled yet: a claim reserves a destination, not a corridor,
+    and the reserve protocol's grants keep moves apart (on with the reserve protocol; off: a
+    claimed seed's cells are obstacles to everyone else, as before)."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -119,6 +119,10 @@ class Controller:
     """The rest of its current fill plan (re-checked before each move)."""
     blockers: tuple[int, ...] = ()
     """Neighbours that leave it nothing free (set when it waits for that; in its status)."""
+    given_up: set[Cell] = field(default_factory=set)
+    """Approach feet of its claimed seed it gave up (``AgentOptions.retarget_moves``)."""
+    aim_moves: int = 0
+    """Moves since its claim or its last change of aim (``AgentOptions.retarget_moves``)."""
 
     # -- messages -------------------------------------------------------------------------
     def cells(self) -> tuple[Cell, Cell, Cell, Cell]:
@@ -168,13 +172,16 @@ class Controller:
         return out
 
     # -- knowledge ------------------------------------------------------------------------
-    def knowledge(self, target: int | None, *, leave_out: Container[int] = ()) -> Knowledge:
+    def knowledge(self, target: int | None, *, leave_out: Container[int] = (),
+                  claims: bool = True) -> Knowledge:
         """What it knows: obstacles, standing metamodules (hemispheres), sockets
-        (``beliefs.own_knowledge``); the neighbours in ``leave_out`` are ignored."""
+        (``beliefs.own_knowledge``); the neighbours in ``leave_out`` are ignored; without
+        ``claims`` the cells of seeds others claimed are not obstacles (only no place to stand)."""
         heard = [m for i, m in self.neighbours().items() if i not in leave_out]
         standing = list(self.structure.values()) + heard
         return own_knowledge(ident=self.ident, seeds=self.seeds, world=self.world, tables=self.tables,
-                             target=target, filled=self.filled, taken=self.taken, standing=standing)
+                             target=target, filled=self.filled, taken=self.taken if claims else {},
+                             standing=standing)
 
     def follower(self, seed: Seed, neighbours: dict[int, StatusMessage]) -> bool:
         """True when a neighbour it heard of is nearer the seed's position than it is (ties: the
@@ -212,8 +219,23 @@ class Controller:
                 break
         if not feet:
             return seed.foot.cell
+        if seed.index == self.claimed and self.given_up:
+            if self.given_up.issuperset(feet):
+                self.given_up.clear()  # every one given up: all again
+            feet = [f for f in feet if f not in self.given_up]
         here = np.asarray(self.state.site.cell, float)
         return min(feet, key=lambda c: (float(np.linalg.norm(np.asarray(c, float) - here)), c))
+
+    def count_aim(self) -> None:
+        """After a move of a claimant: give up the approach foot it walks to when it has made
+        ``AgentOptions.retarget_moves`` moves since its claim or last change of aim."""
+        limit = self.options.retarget_moves
+        if limit is None or self.claimed is None or self.settled:
+            return
+        self.aim_moves += 1
+        if self.aim_moves >= limit:
+            self.given_up.add(self.seed_position(self.seeds[self.claimed]))
+            self.aim_moves = 0
 
     def field(self, seed: Seed, neighbours: dict[int, StatusMessage]) -> np.ndarray:
         """V_f (eq. 1) at the foot: attraction of the active seed, repulsion of neighbours."""
@@ -248,11 +270,11 @@ class Controller:
             return Decision(action="wait", wait_s=self.options.wait_s, target=target)
         seed = self.seeds[target]
         neighbours = self.neighbours()
-        knowledge = self.knowledge(target)
+        asked = asked_to_make_way(self, neighbours)
         v = self.field(seed, neighbours)
         vt = (float(v[0]), float(v[1]), float(v[2]))
         self.blockers = ()
-        asked = asked_to_make_way(self, neighbours)
+        making_way = bool(asked)
         if asked:  # it blocks metamodules that have nothing free: step away from them
             v = away_from(self.state.site.cell, [neighbours[i].foot.cell for i in asked])
             fill = False
@@ -262,8 +284,13 @@ class Controller:
                 gap = float(np.linalg.norm(np.subtract(self.state.site.cell, where)))
                 if gap < self.options.staging_cells[0]:
                     v = -v  # too close to a seed that is not active yet: back off
+                    making_way = True
                 elif gap <= self.options.staging_cells[1]:
                     return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+        # a metamodule making way may pass through a claimed seed's empty cells (never stand there)
+        claims = not (making_way and self.options.make_way_through_claims)
+        knowledge = self.knowledge(target, claims=claims)
+        if not asked:
             fill = where is None and (knowledge.site_available(seed.foot) or self.state.site == seed.foot)
         saved = (self.plan, self.blocked_waits, self.paused_by, self.stuck)
         decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=False, may_pause=not asked)
@@ -272,7 +299,7 @@ class Controller:
             decision = self._act(seed, neighbours, knowledge, v, vt, fill, detours=True, may_pause=not asked)
         if decision is None:
             self.stuck += 1
-            self.blockers = tuple(dict.fromkeys(self.blockers + blockers(self, target, neighbours)))
+            self.blockers = tuple(dict.fromkeys(self.blockers + blockers(self, target, neighbours, claims=claims)))
             decision = Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
         return decision
 
@@ -417,6 +444,7 @@ class Controller:
         self.state = after(self.kind, self.tables, move)
         if move.latch is not None:
             self.foot_end = "B" if self.foot_end == "A" else "A"
+        self.count_aim()
 
     def fills(self, seed: Seed) -> bool:
         """True when it stands latched at the seed's site in exactly the seed's cells."""

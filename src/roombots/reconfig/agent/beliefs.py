@@ -50,7 +50,7 @@ def own_knowledge(*, ident: int, seeds: Sequence[Seed], world: World, tables: Ta
             frame = frame_of(pose.foot, pose.rotation)
             bodies.update(apply_halfcells(frame, tables.clouds.halfcells(msg.kind, pose.config)))
             body_cells.update(pose.cells)
-    return shared(Knowledge(world=world, occupied=frozenset(occupied - body_cells),
+    return shared(Knowledge(world=world, occupied=frozenset(occupied - body_cells), view=tables.clouds.VIEW,
                             bodies=frozenset(bodies), body_cells=frozenset(body_cells),
                             no_stand=frozenset(_no_stand(seeds, done, target) - occupied - body_cells),
                             sockets=frozenset(socket_sites(structure, world))))
@@ -92,5 +92,6 @@ def _public_knowledge(*, kind: MetamoduleType, seeds: Sequence[Seed], world: Wor
             for index in configs:
                 bodies.update(apply_halfcells(frame, tables.clouds.halfcells(kind, CONFIGURATIONS[index])))
     return shared(Knowledge(world=world, bodies=frozenset(bodies), body_cells=frozenset(structure),
+                            view=tables.clouds.VIEW,
                             no_stand=frozenset(_no_stand(seeds, done, target) - structure),
                             sockets=frozenset(socket_sites(structure, world))))

@@ -82,11 +82,13 @@ def fill_blockers(c: Controller, seed: Seed, v: np.ndarray, detours: bool) -> tu
                  if c.fill_plan(seed, c.knowledge(seed.index, leave_out=frozenset({i})), v, detours) is not None)
 
 
-def blockers(c: Controller, target: int, neighbours: dict[int, StatusMessage]) -> tuple[int, ...]:
-    """The neighbours without which controller ``c`` would have a free step."""
+def blockers(c: Controller, target: int, neighbours: dict[int, StatusMessage], *,
+             claims: bool = True) -> tuple[int, ...]:
+    """The neighbours without which controller ``c`` would have a free step (``claims``: the
+    cells of seeds others claimed count as obstacles, see ``Controller.knowledge``)."""
     return tuple(ident for ident in neighbours
-                 if has_exit(c.kind, c.tables, c.state, c.knowledge(target, leave_out=frozenset({ident})),
-                             detours=True))
+                 if has_exit(c.kind, c.tables, c.state,
+                             c.knowledge(target, leave_out=frozenset({ident}), claims=claims), detours=True))
 
 
 def asked_to_make_way(c: Controller, neighbours: dict[int, StatusMessage]) -> list[int]:

@@ -28,6 +28,7 @@ import tempfile
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
@@ -131,6 +132,10 @@ def place_halfcells(frame: LatticeTransform, half: np.ndarray) -> np.ndarray:
 
 class CloudTable:
     """Lazily filled, disk-cached table of local sweeps, and composed transition clouds."""
+
+    VIEW: ClassVar[str] = "clouds"
+    """Which legs count as self-colliding: the clouds' own test ("clouds"; a subclass may add
+    its own, e.g. "self-contact"). ``Knowledge.view`` carries it, so memos never cross views."""
 
     def __init__(self, options: cl.SweepOptions | None = None, cache_dir: Path | None = None,
                  load: bool = True) -> None:

@@ -87,6 +87,10 @@ class Knowledge:
     """Cells it may sweep through but not stand in (seeds not filled and not its own)."""
     sockets: frozenset[Site] = frozenset()
     """Sites on exposed sockets of the known structure."""
+    view: str = "clouds"
+    """The cloud view its answers are computed with (``CloudTable.VIEW``: with or without the
+    leg self-contact check). Part of its identity: :func:`shared` never lets two views share
+    memos (a move found free without the check is not free with it)."""
     _memo: dict[Cell, bool] = field(default_factory=dict, init=False, compare=False, repr=False)
     _verdicts: dict[LatticeTransform, dict[SubMoveCloud, bool]] = field(
         default_factory=dict, init=False, compare=False, repr=False)

@@ -37,6 +37,7 @@ import weakref
 from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
@@ -234,6 +235,8 @@ class SelfContactClouds(CloudTable):
     """A cloud table whose sub-moves also count as self-colliding when the self-contact table
     flags the leg (deeper than 2 mm into its own metamodule). It shares the local sweeps of its
     base table; its memoised clouds, leg graphs and every cache keyed on the table are its own."""
+
+    VIEW: ClassVar[str] = "self-contact"
 
     def __init__(self, base: CloudTable, contacts: SelfContactTable) -> None:
         super().__init__(base.options, base.cache_dir, load=False)

@@ -78,7 +78,7 @@ def relative_key(kind: object, seed: Seed, knowledge: Knowledge, depth: int,
     seed_rel = (seed.index, seed.shape, Site((0, 0, seed.foot.cell[2]), seed.foot.normal),
                 tuple((x - ox, y - oy, z) for x, y, z in seed.cells), seed.rotation, seed.config)
     k = knowledge
-    return (kind, seed_rel, depth, detours, world_signature(k.world, seed.foot.cell, window_cells(depth)),
+    return (kind, k.view, seed_rel, depth, detours, world_signature(k.world, seed.foot.cell, window_cells(depth)),
             _cells(k.occupied, -ox, -oy), _half(k.bodies, -ox, -oy), _cells(k.body_cells, -ox, -oy),
             _cells(k.no_stand, -ox, -oy), _sites(k.sockets, -ox, -oy))
 
@@ -102,7 +102,7 @@ class LayerMemo:
         """The layers of ``seed``: ``compute()`` for the first seed of each relative key, the
         stored ones translated for the others."""
         k = knowledge
-        absolute = (kind, seed, depth, detours, k.world, k.occupied, k.bodies, k.body_cells,
+        absolute = (kind, k.view, seed, depth, detours, k.world, k.occupied, k.bodies, k.body_cells,
                     k.no_stand, k.sockets)
         found = self.absolute.get(absolute)
         if found is not None:

@@ -35,7 +35,7 @@ from roombots.reconfig.agent.messages import SeedMessage, StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
 from roombots.reconfig.grid.spatial import BODY_REACH_CELLS, CellHash
-from roombots.reconfig.planning.planner import Tables
+from roombots.reconfig.planning.planner import State, Tables
 from roombots.reconfig.planning.recipe import Recipe
 from roombots.reconfig.run.faults import Faults, blame, check_faults, run_extras
 from roombots.reconfig.run.outcomes import DeadlockRule, ProgressTracker, RunResult
@@ -44,6 +44,9 @@ from roombots.reconfig.run.start import start_states, states_at
 from roombots.reconfig.run.trace import TraceWriter, state_fields
 from roombots.robot.metamodule import MetamoduleType
 from roombots.robot.shapes import classify
+
+RETARGET_MOVES = 12
+"""``AgentOptions.retarget_moves`` of the reserve protocol's runs (the paper's: never)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -126,7 +129,9 @@ class Simulation:
         self.tracker = ProgressTracker(config.rule)
         self.layer: ReserveLayer | None = None
         options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth,
-                               fill_exits=config.coordination is Coordination.RESERVE)
+                               fill_exits=config.coordination is Coordination.RESERVE,
+                               make_way_through_claims=config.coordination is Coordination.RESERVE,
+                               retarget_moves=RETARGET_MOVES if config.coordination is Coordination.RESERVE else None)
         n = config.metamodules or config.recipe.start.metamodules
         if config.feet is not None:
             states = states_at(config.kind, config.recipe, list(config.feet))
@@ -154,6 +159,26 @@ class Simulation:
         self._refresh_active(self.bodies)
         if config.coordination is Coordination.RESERVE:
             self.layer = ReserveLayer(self)
+
+    def place(self, ident: int, state: State, *, settled_in: int | None = None) -> None:
+        """Put metamodule ``ident`` at ``state`` before :meth:`start` (a reshape's standing and
+        parked metamodules). With ``settled_in``, it stands settled in that seed: the seed counts
+        as filled and every controller is told, as by the metamodule's "filled" broadcast. The
+        spatial indexes and the count of active metamodules follow."""
+        c = self.bodies[ident].controller
+        c.state = state
+        self.feet.put(ident, state.site.cell)
+        if settled_in is None:
+            if not c.settled:
+                self.live.put(ident, state.site.cell)
+            return
+        c.settled, c.claimed = True, settled_in
+        self.live.remove(ident)  # a settled metamodule hears no local message, grants nothing
+        self.filled.add(self._seed_key(ident, settled_in))
+        message = SeedMessage(sender=ident, time_s=0.0, seed=settled_in, status="filled", final=c.status(0.0))
+        for b in self.bodies:
+            b.controller.receive(message, 0.0)
+        self._refresh_active(self.bodies)
 
     # -- helpers ------------------------------------------------------------------------
     def _refresh_active(self, bodies: list[_Body]) -> None:
