@@ -163,6 +163,8 @@ def test_cli_sweep_on_cluster_matches_local(cluster: LocalCluster) -> None:
     ["reconfig", "sweep", "--scheduler", "nonsense://x:1"],
     ["reproduce", "table1", "--scheduler", "tcp://127.0.0.1:9"],  # nothing listens: one line, no progress
     ["reconfig", "sweep", "--scheduler", "tcp://127.0.0.1:9"],
+    ["reproduce", "table1", "--physics", "--physics-dir", "/proc/x"],
+    ["reproduce", "table1", "--self-contact", "maybe"],
     ["reconfig", "sweep", "--seeds", "5-2"],
     ["reconfig", "sweep", "--types", "XYZ"],
     ["reconfig", "sweep", "--recipe", "cube", "--fail-metamodule", "7", "--fail-at", "3"],

@@ -169,6 +169,10 @@ def table1_physics(*, out: Path | None, as_json: bool, workers: int, cache_dir: 
 
     if scheduler:
         raise RoombotsError("reproduce table1 --physics: --scheduler is not supported (runs here, resumable)")
+    if root is not None:
+        from roombots.cli.common import check_output_folder
+
+        check_output_folder(root, flag="--physics-dir")
     root = root if root is not None else default_root()
     with progress("reproduce table1 --physics", total=36, unit="runs") as bar:
         records = reproduce_table1_physics(root, workers=workers, cache_dir=cache_dir, policy=policy,
