@@ -21,13 +21,13 @@ if TYPE_CHECKING:
     from roombots.furniture.kinds import kind_arrays
     from roombots.furniture.library import library_json, library_names, load_goal
     from roombots.furniture.pictures import render_plan
-    from roombots.furniture.plan import Plan, PlanOptions, precheck
+    from roombots.furniture.plan import Plan, PlanOptions, precheck, resolve_world
     from roombots.furniture.reshape import ReshapeOptions
     from roombots.furniture.search import SearchOptions
 
 __all__ = ["BuildOptions", "BuildResult", "Goal", "Plan", "PlanOptions", "ReshapeOptions", "SearchOptions",
            "demo_piece", "goal_from_cells", "kind_arrays", "library_json", "library_names", "load_goal", "parse_goal",
-           "precheck", "render_plan"]
+           "precheck", "render_plan", "resolve_world"]
 
 __getattr__, __dir__ = lazy_face(__name__, {
     "build": ("BuildOptions", "BuildResult"),
@@ -36,7 +36,7 @@ __getattr__, __dir__ = lazy_face(__name__, {
     "kinds": ("kind_arrays",),
     "library": ("library_json", "library_names", "load_goal"),
     "pictures": ("render_plan",),
-    "plan": ("Plan", "PlanOptions", "precheck"),
+    "plan": ("Plan", "PlanOptions", "precheck", "resolve_world"),
     "reshape": ("ReshapeOptions",),
     "search": ("SearchOptions",),
 })

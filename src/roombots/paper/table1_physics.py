@@ -22,6 +22,10 @@ from typing import Any
 from roombots.paper.table1 import STRATEGIES, TYPES_ORDER, Experiment, experiments, run_experiment
 from roombots.reconfig.run.policy import RunPolicy
 
+__all__ = ["CELL_TOLERANCE_MM", "PhysicsTask", "experiment_name", "sweep_folder", "first_failure", "disagreement",
+           "physics_record", "run_physics_task", "run_table1_physics", "physics_markdown", "physics_totals",
+           "default_root", "reproduce_table1_physics"]
+
 CELL_TOLERANCE_MM = 5.0
 """Assembled in physics: every cube centre within this of its cell (mm, issue 14)."""
 
