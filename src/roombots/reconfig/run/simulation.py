@@ -128,10 +128,9 @@ class Simulation:
         self.filled: set[int] = set()
         self.tracker = ProgressTracker(config.rule)
         self.layer: ReserveLayer | None = None
-        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth,
-                               fill_exits=config.coordination is Coordination.RESERVE,
-                               make_way_through_claims=config.coordination is Coordination.RESERVE,
-                               retarget_moves=RETARGET_MOVES if config.coordination is Coordination.RESERVE else None)
+        reserve = config.coordination is Coordination.RESERVE  # the protocol's controller rules
+        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth, fill_exits=reserve,
+                               make_way_through_claims=reserve, retarget_moves=RETARGET_MOVES if reserve else None)
         n = config.metamodules or config.recipe.start.metamodules
         if config.feet is not None:
             states = states_at(config.kind, config.recipe, list(config.feet))
@@ -157,7 +156,7 @@ class Simulation:
         """Metamodules not settled that still have a target (kept up to date by the seed messages,
         the only events that change a target or settle a metamodule)."""
         self._refresh_active(self.bodies)
-        if config.coordination is Coordination.RESERVE:
+        if reserve:
             self.layer = ReserveLayer(self)
 
     def place(self, ident: int, state: State, *, settled_in: int | None = None) -> None:
