@@ -56,6 +56,17 @@ class AgentOptions:
     metamodule claimed and has not filled yet: a claim reserves a destination, not a corridor,
     and the reserve protocol's grants keep moves apart (on with the reserve protocol; off: a
     claimed seed's cells are obstacles to everyone else, as before)."""
+    future_exits: bool = False
+    """A metamodule whose target is not active yet (seeds before it still to fill) neither steps
+    into, nor stages in, a state that would have no free step out once those seeds are filled
+    (``beliefs.with_future_structure``): it does not wait beside the growing structure where
+    the structure closes it in (on with the reserve protocol; off: the paper's runs as before)."""
+    layer_descent: bool = False
+    """A claimant's fill plan only descends: from a state of approach layer k it steps into layers
+    0 to k - 1 only (never back out to k or beyond), its candidate steps are not thinned by the
+    walking filter (an approach state is no dead end: it has its step inward), and a detour
+    inward is tried before a direct step of the walk (on with the reserve protocol; off: the
+    paper's runs as before)."""
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -18,6 +18,9 @@ are kept for the whole run. Its decision, in order:
    the recipe and the structure, ``planner.approach_layers``), with clouds free of what it
    knows, it claims the seed (broadcast "taken") and takes that move (``planner.plan_fill``);
    a claimed metamodule blocked only by neighbours waits for them (3 times, then it walks on);
+   with the reserve protocol the layers go 6 steps out (``run.simulation.RESERVE_PLAN_DEPTH``), a claimant
+   only descends through them (``AgentOptions.layer_descent``: from layer k into layers below k,
+   a detour inward before a direct step of the walk);
 3. greedy pause: with alpha-greedy, a walking metamodule pauses while a lower id is within
    4 cells; the lock is released by the blocker's next status message (it then steps once
    before the rule applies again), so two metamodules never wait for each other forever;
@@ -27,7 +30,9 @@ are kept for the whole run. Its decision, in order:
    on V_f (``step_order``); floor steps into states from which no step is possible
    (``roombots.reconfig.grid.mobility``) are left out; the first step whose cloud is free is taken,
    unless it leads into a state with no free step out given what it knows, or leaves a
-   neighbour near its end that has a free step now with none (``locks.locks_in``);
+   neighbour near its end that has a free step now with none (``locks.locks_in``), or (reserve,
+   ``AgentOptions.future_exits``) leads into a state the seeds still to be filled before its
+   own would close in; a metamodule staging where they would close it in backs off instead;
 5. wait when nothing is free, naming in its next status the neighbours without which it would
    have a free step (``blocking``: they make way, 0); after 3 such waits any free step is taken
    (the filters of 4 are dropped, every candidate is tried, waypoint exits count), which gets it
@@ -57,7 +62,7 @@ import numpy as np
 from roombots.lattice.cells import Cell
 from roombots.lattice.transform import LatticeTransform
 from roombots.reconfig.agent.agent_options import AgentOptions, Decision
-from roombots.reconfig.agent.beliefs import own_knowledge, public_knowledge
+from roombots.reconfig.agent.beliefs import own_knowledge, public_knowledge, with_future_structure
 from roombots.reconfig.agent.forcefield import MESSAGE_RANGE_CELLS, Strategy, away_from, force_vector, greedy_pause
 from roombots.reconfig.agent.locks import asked_to_make_way, blockers, fill_blockers, fill_locks, locks_in
 from roombots.reconfig.agent.messages import Pose, SeedMessage, StatusMessage
@@ -65,9 +70,9 @@ from roombots.reconfig.agent.step_order import ranked_steps
 from roombots.reconfig.grid.knowledge import Knowledge
 from roombots.reconfig.grid.motion import Move
 from roombots.reconfig.grid.ports import rotation_of_frame
-from roombots.reconfig.grid.reach import CONFIGURATIONS
+from roombots.reconfig.grid.reach import CONFIG_INDEX, CONFIGURATIONS
 from roombots.reconfig.grid.world import World
-from roombots.reconfig.planning.approach import approach_layers, plan_fill
+from roombots.reconfig.planning.approach import APPROACH_DEPTH, approach_layers, plan_fill
 from roombots.reconfig.planning.planner import PREFERENCE, Candidate, State, Tables, after, has_exit, realize
 from roombots.reconfig.planning.recipe import Seed
 from roombots.robot.metamodule import LatticeConfiguration, MetamoduleType
@@ -286,7 +291,10 @@ class Controller:
                     v = -v  # too close to a seed that is not active yet: back off
                     making_way = True
                 elif gap <= self.options.staging_cells[1]:
-                    return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+                    if not self.closed_in(self.state, target, self.knowledge(target)):
+                        return Decision(action="wait", wait_s=self.options.wait_s, target=target, field=vt)
+                    v = -v  # the structure would close it in where it stands: back off
+                    making_way = True
         # a metamodule making way may pass through a claimed seed's empty cells (never stand there)
         claims = not (making_way and self.options.make_way_through_claims)
         knowledge = self.knowledge(target, claims=claims)
@@ -312,6 +320,8 @@ class Controller:
         claim = None if self.claimed is not None else target
         if fill:
             plan = self.fill_plan(seed, knowledge, v, detours)
+            if plan is None and not detours and self.options.layer_descent and self.options.detours:
+                plan = self.fill_plan(seed, knowledge, v, detours=True)  # a detour inward before a walk
             locked: tuple[int, ...] = ()
             if plan is not None and self.options.fill_exits:
                 locked = fill_locks(self, plan, neighbours)
@@ -349,9 +359,22 @@ class Controller:
                     continue  # a step into a pocket it could not leave
                 if locks_in(self, end, neighbours):
                     continue  # a step that leaves a neighbour nothing free
+                if careful and self.closed_in(end, target, knowledge):
+                    continue  # a step beside the growing structure, where it would close it in
                 self.stuck = 0
                 return Decision(action="move", move=move, target=target, field=vt)
         return None
+
+    def closed_in(self, state: State, target: int, knowledge: Knowledge) -> bool:
+        """True when ``state`` would have no free step out once the seeds before ``target`` are
+        filled (``AgentOptions.future_exits``; False when the option is off or the target is
+        active: then nothing is still to be built before its own seed)."""
+        if not self.options.future_exits or self.active(target):
+            return False
+        before = set(self.filled) | set(range(target))
+        future = public_knowledge(kind=self.kind, seeds=self.seeds, world=self.world, tables=self.tables,
+                                  target=target, filled=before)
+        return not has_exit(self.kind, self.tables, state, with_future_structure(knowledge, future), detours=True)
 
     def into_pocket(self, plan: list[Move], knowledge: Knowledge) -> bool:
         """True when ``plan`` is a single step into an approach layer whose end state has no
@@ -407,10 +430,22 @@ class Controller:
             if again is not None:
                 return [again, *self.plan[1:]]
         layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
-                                 detours=detours)
+                                 depth=max(self.options.plan_depth, APPROACH_DEPTH), detours=detours)
+        layers = layers[: self.options.plan_depth]
+        descent = self.options.layer_descent
+        if descent:  # only inward: from layer k into layers 0 .. k - 1
+            layers = layers[: self.approach_level(seed)]
         return plan_fill(self.kind, self.tables, self.state, seed, knowledge,
-                         self.ordered(knowledge, v, detours=detours),
-                         layers[: self.options.plan_depth], detours)
+                         self.ordered(knowledge, v, careful=not descent, detours=detours), layers, detours)
+
+    def approach_level(self, seed: Seed) -> int:
+        """The innermost approach layer of ``seed`` its state is in (with detours when it may
+        take them: the fewest steps to the arrival), else ``plan_depth`` (outside them all)."""
+        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
+                                 depth=max(self.options.plan_depth, APPROACH_DEPTH),
+                                 detours=self.options.detours)[: self.options.plan_depth]
+        index = CONFIG_INDEX[self.state.config]
+        return next((k for k, layer in enumerate(layers) if index in layer.get(self.state.foot, ())), len(layers))
 
     def knowledge_without_neighbours(self, target: int) -> Knowledge:
         """Its knowledge with the neighbours' cells left out (are they what blocks it?)."""

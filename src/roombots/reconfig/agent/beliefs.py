@@ -56,6 +56,15 @@ def own_knowledge(*, ident: int, seeds: Sequence[Seed], world: World, tables: Ta
                             sockets=frozenset(socket_sites(structure, world))))
 
 
+def with_future_structure(own: Knowledge, future: Knowledge) -> Knowledge:
+    """``own`` with the structure of ``future`` added (its hemispheres, cells and sockets): what
+    a metamodule standing where it is would meet once the seeds before its own are filled."""
+    cells = own.body_cells | future.body_cells
+    return shared(Knowledge(world=own.world, occupied=own.occupied - cells, view=own.view,
+                            bodies=own.bodies | future.bodies, body_cells=cells,
+                            no_stand=own.no_stand - cells, sockets=own.sockets | future.sockets))
+
+
 _PUBLIC: OrderedDict[tuple[object, ...], Knowledge] = OrderedDict()
 PUBLIC_SIZE = 64
 """Public knowledges kept, least recently used dropped (asked for at every decision; a few per

@@ -35,6 +35,7 @@ from roombots.reconfig.agent.messages import SeedMessage, StatusMessage
 from roombots.reconfig.grid.cloud_cache import HalfCell, apply_halfcells
 from roombots.reconfig.grid.motion import LATCH_TIME_S, UNLATCH_TIME_S, Move
 from roombots.reconfig.grid.spatial import BODY_REACH_CELLS, CellHash
+from roombots.reconfig.planning.approach import APPROACH_DEPTH
 from roombots.reconfig.planning.planner import State, Tables
 from roombots.reconfig.planning.recipe import Recipe
 from roombots.reconfig.run.faults import Faults, blame, check_faults, run_extras
@@ -47,6 +48,9 @@ from roombots.robot.shapes import classify
 
 RETARGET_MOVES = 12
 """``AgentOptions.retarget_moves`` of the reserve protocol's runs (the paper's: never)."""
+
+RESERVE_PLAN_DEPTH = 6
+"""``AgentOptions.plan_depth`` of the reserve protocol's runs (the paper's: 3, ``APPROACH_DEPTH``)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -69,7 +73,9 @@ class RunConfig:
     start_spread_s: float = 3.0
     """First decisions are spread uniformly over this time, s."""
     rule: DeadlockRule = DeadlockRule()
-    plan_depth: int = 3
+    plan_depth: int | None = None
+    """Approach layers a claimant descends through (``AgentOptions.plan_depth``); None: 3, the
+    paper's runs as before, or ``RESERVE_PLAN_DEPTH`` with the reserve protocol."""
     feet: tuple[tuple[int, int], ...] | None = None
     """Explicit start foot cells (x, y) instead of the recipe's row layout."""
     coordination: Coordination = Coordination.NONE
@@ -129,8 +135,10 @@ class Simulation:
         self.tracker = ProgressTracker(config.rule)
         self.layer: ReserveLayer | None = None
         reserve = config.coordination is Coordination.RESERVE  # the protocol's controller rules
-        options = AgentOptions(strategy=config.strategy, plan_depth=config.plan_depth, fill_exits=reserve,
-                               make_way_through_claims=reserve, retarget_moves=RETARGET_MOVES if reserve else None)
+        depth = config.plan_depth or (RESERVE_PLAN_DEPTH if reserve else APPROACH_DEPTH)
+        options = AgentOptions(strategy=config.strategy, plan_depth=depth, fill_exits=reserve,
+                               make_way_through_claims=reserve, future_exits=reserve, layer_descent=reserve,
+                               retarget_moves=RETARGET_MOVES if reserve else None)
         n = config.metamodules or config.recipe.start.metamodules
         if config.feet is not None:
             states = states_at(config.kind, config.recipe, list(config.feet))
