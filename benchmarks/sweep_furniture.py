@@ -10,8 +10,10 @@ assembled for every seed (``furniture.build.assemble``, the run of ``furniture b
 result is cached as one JSON file in ``--cache`` (default ``out/furniture-sweep``, git-ignored) the
 moment it is known, keyed by piece, type, seed, strategy, coordination and self-contact (``check``
 by default with ``reserve``, as ``furniture build``: in the plan and the run), with a fingerprint of
-the plan's recipe (seeding order, shapes, foot sites, world, start row): a rerun reuses a result only while the planner
-still gives the same plan, so a stopped sweep loses nothing and a changed planner is re-measured.
+the plan's recipe (seeding order, shapes, foot sites, world, start row) and of the controllers'
+source: a rerun reuses a result only while the planner gives the same plan and the controllers
+are the same code, so a stopped sweep loses nothing and a changed planner or controller is
+re-measured.
 A refused plan (``RoombotsError``: the one-line refusal) is recorded as the row's outcome.
 
 ``--reshapes``: instead of builds, ``furniture reshape chair table`` and ``stool bench`` for
@@ -22,7 +24,8 @@ same seed, strategy and coordination, which is deterministic, read from or added
 and ``chair-8``) with the same seeds, strategy and coordination, beside the library's ``cube``
 and ``chair`` given only as goal files (their cells).
 
-``--report``: print the tables from the cache alone (rows not run yet are left out, "not run").
+``--report``: print the tables from the cache alone (rows not run yet, or run with other
+controllers, are left out: "not run").
 
 Prints the Markdown tables (success, moves and collisions per piece and type), or with
 ``--json`` one JSON document ``{"builds": [...], "recipes": [...]}``; progress on stderr.
@@ -57,18 +60,38 @@ def log(text: str) -> None:
     print(f"[{time.strftime('%H:%M:%S')}] {text}", file=sys.stderr, flush=True)
 
 
+def controllers() -> str:
+    """Hash of the controllers' source (``reconfig/agent``, ``reconfig/planning``, ``reconfig/run``):
+    a result measured with other controllers is never reused."""
+    import roombots.reconfig as package
+
+    root = Path(package.__file__).parent
+    digest = hashlib.sha1()
+    for folder in ("agent", "planning", "run"):
+        for source in sorted((root / folder).glob("*.py")):
+            digest.update(source.name.encode() + source.read_bytes())
+    return digest.hexdigest()[:12]
+
+
 def fingerprint(planned: Any) -> str:
-    """Hash of a plan's recipe: the seeding order (shape, foot site, cells of each seed), the
-    world and the start row."""
-    return hashlib.sha1(planned.text.encode()).hexdigest()[:12]
+    """Hash of a plan's recipe (the seeding order: shape, foot site, cells of each seed; the
+    world and the start row) and of the controllers that run it (:func:`controllers`)."""
+    return hashlib.sha1(planned.text.encode()).hexdigest()[:12] + "-" + controllers()
 
 
-def cached(path: Path, key: str | None) -> dict[str, Any] | None:
-    """The cached row at ``path`` if its plan fingerprint is ``key`` (None: any)."""
+def cached(path: Path, key: str | None, field: str = "plan") -> dict[str, Any] | None:
+    """The cached row at ``path`` if its ``field`` (the plan's fingerprint, or the controllers')
+    is ``key`` (None: any)."""
     if not path.exists():
         return None
     row: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
-    return row if key is None or row.get("plan") == key else None
+    return row if key is None or row.get(field) == key else None
+
+
+def current(row: dict[str, Any]) -> bool:
+    """True when a cached build row was measured with these controllers (a refusal: always, it
+    is the planner's answer and involves no run)."""
+    return row.get("plan") is None or str(row["plan"]).endswith("-" + controllers())
 
 
 def store(path: Path, row: dict[str, Any]) -> None:
@@ -92,7 +115,7 @@ def sweep_piece(name: str, type_name: str, seeds: list[int], args: argparse.Name
     stem = f"{name}-{type_name}-{mode_stem(args)}"
     paths = {s: args.cache / f"{stem}-s{s}.json" for s in seeds}
     if args.report:
-        return [r for s in seeds if (r := cached(paths[s], None)) is not None]
+        return [r for s in seeds if (r := cached(paths[s], None)) is not None and current(r)]
     goal, opts = load_goal(name), PlanOptions(self_contact=args.check)
     t0 = time.process_time()
     try:
@@ -139,7 +162,7 @@ def sweep_recipe(name: str, type_name: str, seeds: list[int], args: argparse.Nam
     rows = []
     for s in seeds:
         path = args.cache / f"recipe-{RECIPES[name]}-{type_name}-{mode_stem(args)}-s{s}.json"
-        row = cached(path, None)
+        row = cached(path, controllers(), "controllers")
         if row is None and args.report:
             continue
         if row is None:
@@ -147,6 +170,7 @@ def sweep_recipe(name: str, type_name: str, seeds: list[int], args: argparse.Nam
             result = run(RunConfig(recipe=recipe, kind=kind, strategy=Strategy(args.strategy), seed=s,
                                    coordination=mode, self_contact=args.check), tables)
             row = {"recipe": RECIPES[name], "goal": name, "type": type_name, "seed": s, "strategy": args.strategy,
+                   "controllers": controllers(),
                    "coordination": args.coordination, "self_contact": args.check, **result.to_json(),
                    "cpu_s": round(time.process_time() - t1, 1)}
             store(path, row)
@@ -169,7 +193,7 @@ def sweep_reshape(source: str, target: str, type_name: str, seeds: list[int], ar
     rows = []
     for s in seeds:
         path = args.cache / f"reshape-{source}-{target}-{type_name}-{mode_stem(args)}-s{s}.json"
-        row = cached(path, None)
+        row = cached(path, controllers(), "controllers")
         if row is None and args.report:
             continue
         if row is None:
@@ -182,7 +206,7 @@ def sweep_reshape(source: str, target: str, type_name: str, seeds: list[int], ar
             except RoombotsError as exc:
                 row = {"from": source, "to": target, "type": type_name, "seed": s, "success": False,
                        "refused": str(exc)}
-            row["cpu_s"] = round(time.process_time() - t1, 1)
+            row["cpu_s"], row["controllers"] = round(time.process_time() - t1, 1), controllers()
             store(path, row)
         b = scratch.get(s, {"refused": "not run", "moves": None})
         row["scratch"] = None if b.get("refused") else {k: b[k] for k in ("success", "outcome", "metamodules",

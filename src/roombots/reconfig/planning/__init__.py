@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 from roombots._lazy import lazy_face
 
 if TYPE_CHECKING:
-    from roombots.reconfig.planning.approach import approach_layers, plan_fill
+    from roombots.reconfig.planning.approach import APPROACH_DEPTH, approach_layers, plan_fill
     from roombots.reconfig.planning.planner import (
         PREFERENCE,
         Candidate,
@@ -33,6 +33,7 @@ if TYPE_CHECKING:
     from roombots.reconfig.planning.recipe_check import fill_reachable, validate
 
 __all__ = [
+    "APPROACH_DEPTH",
     "Candidate",
     "PREFERENCE",
     "Recipe",
@@ -58,7 +59,7 @@ __all__ = [
 ]
 
 __getattr__, __dir__ = lazy_face(__name__, {
-    "approach": ("approach_layers", "plan_fill"),
+    "approach": ("APPROACH_DEPTH", "approach_layers", "plan_fill"),
     "planner": (
         "Candidate", "PREFERENCE", "State", "Tables", "after", "candidates", "compose", "has_exit", "realize",
         "seed_goals",
