@@ -1,6 +1,7 @@
 """How much the demo does: the three budgets of ``roombots demo`` (``--quick``, default, ``--full``).
 
-The default shows every stage briefly (about 45 s of CPU time); ``--full`` is the long version
+The default shows every stage briefly (about 3 min of CPU time, 2026-12-18: the side table's
+reserve build computes six approach layers per seed); ``--full`` is the long version
 (the budgets of the demo before it was shortened, about 3 min of CPU time); ``--quick`` is the
 smallest run, for the tests. Measured figures: README.md.
 """
