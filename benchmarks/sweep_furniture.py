@@ -34,6 +34,7 @@ Prints the Markdown tables (success, moves and collisions per piece and type), o
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import sys
@@ -60,9 +61,11 @@ def log(text: str) -> None:
     print(f"[{time.strftime('%H:%M:%S')}] {text}", file=sys.stderr, flush=True)
 
 
+@functools.cache
 def controllers() -> str:
-    """Hash of the controllers' source (``reconfig/agent``, ``reconfig/planning``, ``reconfig/run``):
-    a result measured with other controllers is never reused."""
+    """Hash of the controllers' source (``reconfig/agent``, ``reconfig/planning``, ``reconfig/run``),
+    read once: the code this process runs; a result measured with other controllers is never
+    reused."""
     import roombots.reconfig as package
 
     root = Path(package.__file__).parent

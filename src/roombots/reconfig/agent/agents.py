@@ -128,6 +128,9 @@ class Controller:
     """Approach feet of its claimed seed it gave up (``AgentOptions.retarget_moves``)."""
     aim_moves: int = 0
     """Moves since its claim or its last change of aim (``AgentOptions.retarget_moves``)."""
+    future: tuple[tuple[int, frozenset[int]], Knowledge] | None = None
+    """The structure-to-be of its last future-exit test (``closed_in``): (target, seeds filled
+    by then) and their public knowledge, kept until a seed message changes either."""
 
     # -- messages -------------------------------------------------------------------------
     def cells(self) -> tuple[Cell, Cell, Cell, Cell]:
@@ -371,9 +374,11 @@ class Controller:
         active: then nothing is still to be built before its own seed)."""
         if not self.options.future_exits or self.active(target):
             return False
-        before = set(self.filled) | set(range(target))
-        future = public_knowledge(kind=self.kind, seeds=self.seeds, world=self.world, tables=self.tables,
-                                  target=target, filled=before)
+        before = frozenset(self.filled) | frozenset(range(target))
+        if self.future is None or self.future[0] != (target, before):  # changes only with a seed message
+            self.future = ((target, before), public_knowledge(kind=self.kind, seeds=self.seeds, world=self.world,
+                                                              tables=self.tables, target=target, filled=before))
+        future = self.future[1]
         return not has_exit(self.kind, self.tables, state, with_future_structure(knowledge, future), detours=True)
 
     def into_pocket(self, plan: list[Move], knowledge: Knowledge) -> bool:
@@ -429,21 +434,23 @@ class Controller:
             again = realize(self.kind, self.tables, self.state, nxt.end, nxt.latch, knowledge, detours)
             if again is not None:
                 return [again, *self.plan[1:]]
-        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
-                                 depth=max(self.options.plan_depth, APPROACH_DEPTH), detours=detours)
-        layers = layers[: self.options.plan_depth]
+        layers = self.planned_layers(seed, detours)
         descent = self.options.layer_descent
         if descent:  # only inward: from layer k into layers 0 .. k - 1
             layers = layers[: self.approach_level(seed)]
         return plan_fill(self.kind, self.tables, self.state, seed, knowledge,
                          self.ordered(knowledge, v, careful=not descent, detours=detours), layers, detours)
 
+    def planned_layers(self, seed: Seed, detours: bool) -> list[dict[LatticeTransform, frozenset[int]]]:
+        """The ``plan_depth`` approach layers of ``seed`` a fill plan descends through."""
+        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
+                                 depth=max(self.options.plan_depth, APPROACH_DEPTH), detours=detours)
+        return layers[: self.options.plan_depth]
+
     def approach_level(self, seed: Seed) -> int:
         """The innermost approach layer of ``seed`` its state is in (with detours when it may
         take them: the fewest steps to the arrival), else ``plan_depth`` (outside them all)."""
-        layers = approach_layers(self.kind, self.tables, seed, self.static_knowledge(seed.index),
-                                 depth=max(self.options.plan_depth, APPROACH_DEPTH),
-                                 detours=self.options.detours)[: self.options.plan_depth]
+        layers = self.planned_layers(seed, self.options.detours)
         index = CONFIG_INDEX[self.state.config]
         return next((k for k, layer in enumerate(layers) if index in layer.get(self.state.foot, ())), len(layers))
 
